@@ -1,0 +1,46 @@
+//! The workspace of the arm algorithms, sized once from a model.
+
+use nalgebra::{Dyn, Matrix6xX, OMatrix, U6};
+
+use super::model::ArmModel;
+use crate::spatial::Pose;
+
+/// Buffers for forward kinematics and Jacobians of one [`ArmModel`]; no call allocates.
+#[derive(Debug, Clone)]
+pub struct ArmData {
+    /// World pose of each joint frame (the frame J acts in): base·⁰Tᵢ₋₁·Pᵢ.
+    pub(crate) joints: Vec<Pose>,
+    /// World pose of frames 0..=n (frame 0 is the base).
+    pub(crate) frames: Vec<Pose>,
+    /// World pose of the tool.
+    pub(crate) tool: Pose,
+    /// Pose of the tool in each joint frame, for Paul's differential-transform Jacobian.
+    pub(crate) tool_in_joint: Vec<Pose>,
+    pub(crate) jacobian: Matrix6xX<f64>,
+    /// n×6 result of the singularity-robust inverse.
+    pub(crate) inverse: OMatrix<f64, Dyn, U6>,
+}
+
+impl ArmData {
+    pub fn new(model: &ArmModel) -> Self {
+        let n = model.dof();
+        ArmData {
+            joints: vec![Pose::identity(); n],
+            frames: vec![Pose::identity(); n + 1],
+            tool: Pose::identity(),
+            tool_in_joint: vec![Pose::identity(); n],
+            jacobian: Matrix6xX::zeros(n),
+            inverse: OMatrix::<f64, Dyn, U6>::zeros(n),
+        }
+    }
+
+    /// Frames 0..=n from the last forward-kinematics call.
+    pub fn frames(&self) -> &[Pose] {
+        &self.frames
+    }
+
+    /// Tool pose from the last forward-kinematics call.
+    pub fn tool(&self) -> &Pose {
+        &self.tool
+    }
+}

@@ -1,0 +1,5 @@
+//! Inverse kinematics.
+
+pub mod puma560;
+
+pub use puma560::{pose_error, Config, Failure, IkOptions, IkSolution, Puma560Ik};

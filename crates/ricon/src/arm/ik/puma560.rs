@@ -1,0 +1,552 @@
+//! Closed-form inverse kinematics of PUMA-type arms: all eight solutions, labelled
+//! (Paul & Zhang 1986, "Computationally efficient kinematics for manipulators with spherical
+//! wrists based on the homogeneous transformation representation", IJRR 5(2); Lee & Ziegler 1984
+//! for the configuration indicators; SCOPE 2.8, 2.11).
+//!
+//! The solution is the task graph θ₁ → (θ₂, θ₃) → (θ₄, θ₅, θ₆): two shoulder solutions, each
+//! with two elbow solutions, each with two wrist solutions.
+//!
+//! **Labels**, defined by the geometry of the solution (not by formula signs), so they can be checked
+//! on any configuration with [`Config::of`]:
+//! - *arm*: **right** when the wrist centre is in front of the shoulder in the arm plane,
+//!   r = cosθ₁·pₓ + sinθ₁·p_y ≥ 0 (the zero configuration is right-handed), **left** otherwise;
+//! - *elbow*: **up** when the elbow (joint-3 axis) lies above the line from the shoulder to the
+//!   wrist centre, **down** otherwise;
+//! - *wrist*: **no flip** when sin θ₅ ≥ 0, **flip** when sin θ₅ < 0 (θ₄ turned by π, θ₅ negated,
+//!   θ₆ turned by π).
+//!
+//! **Wrist singularity** (θ₅ = 0, axes 4 and 6 aligned): only θ₄ + θ₆ is defined. θ₄ is then taken
+//! from the caller's reference configuration (`theta4_ref`, default 0) — so a path through the
+//! singularity keeps joint 4 still — and θ₆ takes the rest; the flipped branch uses θ₄ + π. θ₅ and
+//! θ₆ are always computed from the chosen θ₄ (Paul's consistent forms), so the pose is reproduced
+//! to round-off even arbitrarily close to the singularity.
+//!
+//! Applies to any standard-DH model with the PUMA's structure: six revolute joints,
+//! α = (90°, 0, −90°, 90°, −90°, 0), a₁ = a₄ = a₅ = a₆ = d₅ = 0; d₁ (pedestal), d₂ + d₃ (shoulder
+//! offset), d₆ (flange), joint offsets, base and tool transforms are all allowed.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use nalgebra::{Matrix3, Matrix4, Vector3};
+
+use crate::arm::data::ArmData;
+use crate::arm::kinematics::update_frames;
+use crate::arm::model::{ArmModel, Geometry, JointKind};
+use crate::error::{Error, Result};
+use crate::spatial::transform::ROTATION_TOLERANCE;
+use crate::spatial::{check_transform, pose_from_matrix, Pose};
+
+/// Below this sin θ₅ the wrist is treated as singular and θ₄ comes from the reference.
+const WRIST_SINGULAR: f64 = 1e-12;
+/// Slack on the reach tests so poses on the workspace boundary (to round-off) are still solved.
+const REACH_SLACK: f64 = 1e-10;
+
+/// One of the eight configurations of a PUMA-type arm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Config {
+    pub right: bool,
+    pub up: bool,
+    pub flip: bool,
+}
+
+impl Config {
+    /// All eight, in the order lun, luf, ldn, ldf, run, ruf, rdn, rdf.
+    pub const ALL: [Config; 8] = {
+        let mut all = [Config {
+            right: false,
+            up: false,
+            flip: false,
+        }; 8];
+        let mut i = 0;
+        while i < 8 {
+            all[i] = Config {
+                right: i & 4 != 0,
+                up: i & 2 == 0,
+                flip: i & 1 != 0,
+            };
+            i += 1;
+        }
+        all
+    };
+
+    /// Parse a three-letter label: l|r, u|d, n|f (in any order, case-insensitive).
+    pub fn parse(label: &str) -> Result<Config> {
+        let bad = || Error::InvalidArgument {
+            arg: "config",
+            expected:
+                "three letters, one each of l/r (arm), u/d (elbow), n/f (wrist), such as \"lun\""
+                    .into(),
+            got: format!("{label:?}"),
+        };
+        let (mut right, mut up, mut flip) = (None, None, None);
+        for c in label.chars() {
+            let slot = match c.to_ascii_lowercase() {
+                'l' | 'r' => &mut right,
+                'u' | 'd' => &mut up,
+                'n' | 'f' => &mut flip,
+                _ => return Err(bad()),
+            };
+            if slot
+                .replace(matches!(c.to_ascii_lowercase(), 'r' | 'u' | 'f'))
+                .is_some()
+            {
+                return Err(bad());
+            }
+        }
+        match (right, up, flip) {
+            (Some(right), Some(up), Some(flip)) => Ok(Config { right, up, flip }),
+            _ => Err(bad()),
+        }
+    }
+
+    /// The three-letter label, such as "lun".
+    pub fn label(&self) -> &'static str {
+        const LABELS: [&str; 8] = ["ldn", "ldf", "lun", "luf", "rdn", "rdf", "run", "ruf"];
+        LABELS[(self.right as usize) << 2 | (self.up as usize) << 1 | self.flip as usize]
+    }
+
+    /// Index in [`Config::ALL`].
+    pub fn index(&self) -> usize {
+        (self.right as usize) << 2 | (!self.up as usize) << 1 | self.flip as usize
+    }
+
+    /// The configuration of joint angles `theta` (after offsets) of an arm with these dimensions,
+    /// from the geometric definitions above.
+    pub fn of(dims: &Dimensions, theta: &[f64; 6]) -> Config {
+        let (s2, c2) = theta[1].sin_cos();
+        let (s23, c23) = (theta[1] + theta[2]).sin_cos();
+        // Wrist centre and elbow in the arm plane: x along the reach, y along z₀.
+        let r = dims.a2 * c2 + dims.a3 * c23 - dims.d4 * s23;
+        let h = dims.a2 * s2 + dims.a3 * s23 + dims.d4 * c23;
+        let (ex, ey) = (dims.a2 * c2, dims.a2 * s2);
+        let above = r.signum() * (r * ey - h * ex) > 0.0;
+        Config {
+            right: r >= 0.0,
+            up: above,
+            flip: theta[4].sin() < 0.0,
+        }
+    }
+}
+
+/// Why a branch has no solution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Failure {
+    /// The wrist centre is closer to the joint-1 axis than the shoulder offset.
+    InsideShoulderOffset { radius: f64, offset: f64 },
+    /// The wrist centre is out of reach of the upper arm and forearm.
+    OutOfReach { distance: f64, min: f64, max: f64 },
+    /// The solution exists but a joint is outside its limits.
+    JointLimit {
+        joint: usize,
+        value: f64,
+        lower: f64,
+        upper: f64,
+    },
+}
+
+impl Failure {
+    /// A stable numeric code for batch results: 1, 2, 3 (0 means success).
+    pub fn code(&self) -> u8 {
+        match self {
+            Failure::InsideShoulderOffset { .. } => 1,
+            Failure::OutOfReach { .. } => 2,
+            Failure::JointLimit { .. } => 3,
+        }
+    }
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Failure::InsideShoulderOffset { radius, offset } => write!(
+                f,
+                "wrist centre is {radius:.6} m from the joint-1 axis, inside the shoulder offset {offset:.6} m"
+            ),
+            Failure::OutOfReach { distance, min, max } => write!(
+                f,
+                "wrist centre is {distance:.6} m from the shoulder; the arm reaches from {min:.6} to {max:.6} m"
+            ),
+            Failure::JointLimit { joint, value, lower, upper } => write!(
+                f,
+                "joint {joint} = {value:.6} rad is outside its limits [{lower:.6}, {upper:.6}]"
+            ),
+        }
+    }
+}
+
+/// One branch of the inverse solution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IkSolution {
+    /// Joint values (rad, offsets removed); NaN when the pose is out of reach for this branch.
+    pub q: [f64; 6],
+    pub config: Config,
+    pub success: bool,
+    /// ‖p(q) − p‖ of the forward kinematics of `q` against the target (m); NaN when unreachable.
+    pub position_error: f64,
+    /// Angle of R(q)ᵀR between the forward kinematics of `q` and the target (rad).
+    pub rotation_error: f64,
+    /// True when sin θ₅ < 1e-12 and θ₄ was taken from the reference.
+    pub wrist_singular: bool,
+    pub failure: Option<Failure>,
+}
+
+/// The dimensions the closed form needs, read off a PUMA-type model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Dimensions {
+    pub a2: f64,
+    pub a3: f64,
+    /// Shoulder offset d₂ + d₃.
+    pub d3: f64,
+    pub d4: f64,
+    d1: f64,
+    d6: f64,
+    offsets: [f64; 6],
+    limits: [(f64, f64); 6],
+    base_inv: Pose,
+    tool_inv: Pose,
+}
+
+/// Options of a solve.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct IkOptions {
+    /// θ₄ to use at the wrist singularity (rad, before offsets), normally the current joint 4.
+    pub theta4_ref: f64,
+    /// Fail branches outside the joint limits (trying ±2π first), instead of ignoring limits.
+    pub respect_limits: bool,
+}
+
+/// Closed-form inverse kinematics for one PUMA-type model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Puma560Ik {
+    dims: Dimensions,
+}
+
+fn wrap(angle: f64) -> f64 {
+    let a = (angle + PI).rem_euclid(2.0 * PI) - PI;
+    if a <= -PI {
+        a + 2.0 * PI
+    } else {
+        a
+    }
+}
+
+fn near(x: f64, y: f64) -> bool {
+    (x - y).abs() < 1e-12
+}
+
+impl Puma560Ik {
+    /// Read the dimensions off `model`, or say which link does not fit the PUMA structure.
+    pub fn new(model: &ArmModel) -> Result<Self> {
+        let not_puma = |detail: String| Error::Model {
+            detail: format!("the closed-form PUMA 560 solver does not apply: {detail}"),
+        };
+        if model.dof() != 6 {
+            return Err(not_puma(format!(
+                "it needs 6 joints, the model has {}",
+                model.dof()
+            )));
+        }
+        let twists = [FRAC_PI_2, 0.0, -FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, 0.0];
+        let mut a = [0.0; 6];
+        let mut d = [0.0; 6];
+        let mut offsets = [0.0; 6];
+        let mut limits = [(0.0, 0.0); 6];
+        for (i, link) in model.links().iter().enumerate() {
+            if link.kind != JointKind::Revolute {
+                return Err(not_puma(format!("joint {i} is prismatic")));
+            }
+            let Geometry::StandardDh {
+                a: ai,
+                alpha,
+                d: di,
+                theta,
+            } = link.geometry
+            else {
+                return Err(not_puma(format!(
+                    "link {i} is not given by standard DH parameters"
+                )));
+            };
+            if !near(alpha, twists[i]) {
+                return Err(not_puma(format!(
+                    "link {i} twist is {alpha:.6} rad, expected {:.6}",
+                    twists[i]
+                )));
+            }
+            a[i] = ai;
+            d[i] = di;
+            offsets[i] = link.offset + theta;
+            limits[i] = link.limits;
+        }
+        for (name, value) in [
+            ("a1", a[0]),
+            ("a4", a[3]),
+            ("a5", a[4]),
+            ("a6", a[5]),
+            ("d5", d[4]),
+        ] {
+            if !near(value, 0.0) {
+                return Err(not_puma(format!(
+                    "{name} = {value}, expected 0 (spherical wrist)"
+                )));
+            }
+        }
+        if a[1] <= 0.0 {
+            return Err(not_puma(format!("a2 = {}, expected > 0", a[1])));
+        }
+        Ok(Puma560Ik {
+            dims: Dimensions {
+                a2: a[1],
+                a3: a[2],
+                d3: d[1] + d[2],
+                d4: d[3],
+                d1: d[0],
+                d6: d[5],
+                offsets,
+                limits,
+                base_inv: model.base_pose().inverse(),
+                tool_inv: model.tool_pose().inverse(),
+            },
+        })
+    }
+
+    pub fn dimensions(&self) -> &Dimensions {
+        &self.dims
+    }
+
+    /// All eight branches for the world pose `t`, in the order of [`Config::ALL`].
+    ///
+    /// `data` is used to check each branch by forward kinematics (the residuals).
+    pub fn solve_all(
+        &self,
+        model: &ArmModel,
+        data: &mut ArmData,
+        t: &Matrix4<f64>,
+        options: &IkOptions,
+    ) -> Result<[IkSolution; 8]> {
+        check_transform("T", t, ROTATION_TOLERANCE)?;
+        let target = pose_from_matrix(t);
+        let dims = &self.dims;
+        // Pose of the wrist frame 6 in frame 0, with pedestal and flange offsets removed.
+        let mut w = dims.base_inv * target * dims.tool_inv;
+        w.translation.vector -= w.rotation * Vector3::new(0.0, 0.0, dims.d6);
+        w.translation.vector.z -= dims.d1;
+        let p = w.translation.vector;
+        let r06 = w.rotation.matrix();
+
+        let mut out = [IkSolution {
+            q: [f64::NAN; 6],
+            config: Config::ALL[0],
+            success: false,
+            position_error: f64::NAN,
+            rotation_error: f64::NAN,
+            wrist_singular: false,
+            failure: None,
+        }; 8];
+        let l3 = dims.a3.hypot(dims.d4);
+        let beta = dims.d4.atan2(dims.a3);
+        let radius = p.x.hypot(p.y);
+        let phi = p.y.atan2(p.x);
+        for right in [false, true] {
+            // θ₁ from pₓ sinθ₁ − p_y cosθ₁ = d₃.
+            let ratio = dims.d3 / radius;
+            let theta1 = if radius < 1e-12 && dims.d3.abs() < 1e-12 {
+                // Wrist on the joint-1 axis: θ₁ is free; keep it at zero.
+                if right {
+                    0.0
+                } else {
+                    PI
+                }
+            } else if ratio.abs() > 1.0 + REACH_SLACK {
+                for c in Config::ALL.iter().filter(|c| c.right == right) {
+                    out[c.index()].config = *c;
+                    out[c.index()].failure = Some(Failure::InsideShoulderOffset {
+                        radius,
+                        offset: dims.d3.abs(),
+                    });
+                }
+                continue;
+            } else {
+                let s = ratio.clamp(-1.0, 1.0).asin();
+                if right {
+                    phi + s
+                } else {
+                    phi + PI - s
+                }
+            };
+            let (s1, c1) = theta1.sin_cos();
+            let r = c1 * p.x + s1 * p.y;
+            let h = p.z;
+            let reach = r.hypot(h);
+            let cos_gamma = (reach * reach - dims.a2 * dims.a2 - l3 * l3) / (2.0 * dims.a2 * l3);
+            for up in [true, false] {
+                let configs = [
+                    Config {
+                        right,
+                        up,
+                        flip: false,
+                    },
+                    Config {
+                        right,
+                        up,
+                        flip: true,
+                    },
+                ];
+                if cos_gamma.abs() > 1.0 + REACH_SLACK {
+                    for c in configs {
+                        out[c.index()].config = c;
+                        out[c.index()].failure = Some(Failure::OutOfReach {
+                            distance: reach,
+                            min: (dims.a2 - l3).abs(),
+                            max: dims.a2 + l3,
+                        });
+                    }
+                    continue;
+                }
+                // Elbow up: sin(θ₃ + β) < 0 for a right arm, > 0 for a left arm.
+                let gamma_mag = cos_gamma.clamp(-1.0, 1.0).acos();
+                let gamma = if up == right { -gamma_mag } else { gamma_mag };
+                let theta3 = gamma - beta;
+                let theta2 = h.atan2(r) - (l3 * gamma.sin()).atan2(dims.a2 + l3 * gamma.cos());
+                let (s23, c23) = (theta2 + theta3).sin_cos();
+                // R₀³ = Rz(θ₁)·Rx(90°)·Rz(θ₂ + θ₃)·Rx(−90°), written out.
+                let r03 = Matrix3::new(
+                    c1 * c23,
+                    -s1,
+                    -c1 * s23,
+                    s1 * c23,
+                    c1,
+                    -s1 * s23,
+                    s23,
+                    0.0,
+                    c23,
+                );
+                let m = r03.transpose() * r06;
+                for c in configs {
+                    out[c.index()] = self.wrist(
+                        model,
+                        data,
+                        &target,
+                        [theta1, theta2, theta3],
+                        &m,
+                        c,
+                        options,
+                    );
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// The branch `config` for the world pose `t`.
+    pub fn solve(
+        &self,
+        model: &ArmModel,
+        data: &mut ArmData,
+        t: &Matrix4<f64>,
+        config: Config,
+        options: &IkOptions,
+    ) -> Result<IkSolution> {
+        Ok(self.solve_all(model, data, t, options)?[config.index()])
+    }
+
+    /// θ₄, θ₅, θ₆ from R₃⁶ = Rz(θ₄)·Ry(−θ₅)·Rz(θ₆), then offsets, limits and residuals.
+    #[allow(clippy::too_many_arguments)]
+    fn wrist(
+        &self,
+        model: &ArmModel,
+        data: &mut ArmData,
+        target: &Pose,
+        arm: [f64; 3],
+        m: &Matrix3<f64>,
+        config: Config,
+        options: &IkOptions,
+    ) -> IkSolution {
+        let dims = &self.dims;
+        let sin5 = m[(0, 2)].hypot(m[(1, 2)]);
+        let wrist_singular = sin5 < WRIST_SINGULAR;
+        let theta4 = if wrist_singular {
+            options.theta4_ref + dims.offsets[3] + if config.flip { PI } else { 0.0 }
+        } else {
+            (-m[(1, 2)]).atan2(-m[(0, 2)]) + if config.flip { PI } else { 0.0 }
+        };
+        // Rz(−θ₄)·R₃⁶ = Ry(−θ₅)·Rz(θ₆).
+        let (s4, c4) = theta4.sin_cos();
+        let n02 = c4 * m[(0, 2)] + s4 * m[(1, 2)];
+        let n10 = -s4 * m[(0, 0)] + c4 * m[(1, 0)];
+        let n11 = -s4 * m[(0, 1)] + c4 * m[(1, 1)];
+        let theta5 = (-n02).atan2(m[(2, 2)]);
+        let theta6 = n10.atan2(n11);
+        let theta = [arm[0], arm[1], arm[2], theta4, theta5, theta6];
+        let mut q = [0.0; 6];
+        for i in 0..6 {
+            q[i] = wrap(theta[i] - dims.offsets[i]);
+        }
+        let mut failure = None;
+        if options.respect_limits {
+            for (i, qi) in q.iter_mut().enumerate() {
+                let (lower, upper) = dims.limits[i];
+                if let Some(v) = [*qi, *qi - 2.0 * PI, *qi + 2.0 * PI]
+                    .into_iter()
+                    .find(|v| (lower..=upper).contains(v))
+                {
+                    *qi = v;
+                } else if failure.is_none() {
+                    failure = Some(Failure::JointLimit {
+                        joint: i,
+                        value: *qi,
+                        lower,
+                        upper,
+                    });
+                }
+            }
+        }
+        update_frames(model, data, &q);
+        let (position_error, rotation_error) = pose_error(&data.tool, target);
+        IkSolution {
+            q,
+            config,
+            success: failure.is_none(),
+            position_error,
+            rotation_error,
+            wrist_singular,
+            failure,
+        }
+    }
+}
+
+/// Position error (m) and rotation angle (rad) between two poses. The angle comes from the chord
+/// ‖R₁ − R₂‖_F = 2√2·sin(θ/2), accurate near zero where acos of the trace is not.
+pub fn pose_error(a: &Pose, b: &Pose) -> (f64, f64) {
+    let dp = (a.translation.vector - b.translation.vector).norm();
+    let chord = (a.rotation.matrix() - b.rotation.matrix()).norm();
+    let angle = 2.0 * (chord / (2.0 * std::f64::consts::SQRT_2)).min(1.0).asin();
+    (dp, angle)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_parse_and_index_consistently() {
+        for (i, c) in Config::ALL.iter().enumerate() {
+            assert_eq!(c.index(), i);
+            assert_eq!(Config::parse(c.label()).unwrap(), *c);
+        }
+        assert_eq!(Config::parse("NUL").unwrap(), Config::parse("lun").unwrap());
+        for bad in ["lu", "lunx", "llu", "xyz", ""] {
+            assert!(Config::parse(bad).is_err(), "{bad}");
+        }
+        assert_eq!(
+            Config::ALL.map(|c| c.label()),
+            ["lun", "luf", "ldn", "ldf", "run", "ruf", "rdn", "rdf"]
+        );
+    }
+
+    #[test]
+    fn wrap_is_half_open() {
+        assert_eq!(wrap(PI), PI);
+        assert_eq!(wrap(-PI), PI);
+        assert!((wrap(3.0 * PI + 0.1) - (-PI + 0.1)).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,336 @@
+//! Manipulator Jacobians, J̇·q̇, manipulability and the singularity-robust inverse
+//! (Paul 1981, chapter 4; Nakamura & Hanafusa 1986; Yoshikawa 1985; SCOPE 3.6–3.8).
+//!
+//! A Jacobian maps joint rates to the tool's velocity [v; ω] (linear rows first, as Paul's [d; δ]):
+//! v is the velocity of the tool origin and ω the angular velocity, both expressed in the world frame
+//! (`Frame::Base`, the frame the base transform is given in) or in the tool frame (`Frame::Tool`).
+
+use nalgebra::{Dyn, Matrix3, Matrix6, Matrix6xX, OMatrix, Vector3, Vector6, U6};
+
+use super::data::ArmData;
+use super::kinematics::update_frames;
+use super::model::{ArmModel, JointKind};
+use crate::error::{check_len, check_vector, Error, Result};
+use crate::spatial::Pose;
+
+/// The frame a Jacobian or a velocity is expressed in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Frame {
+    /// The world frame, in which the base transform is given.
+    Base,
+    /// The tool frame.
+    Tool,
+}
+
+/// Rotate both halves of a base-frame Jacobian into the tool frame: ᵀJ = diag(Rᵀ, Rᵀ)·⁰J.
+fn rotate_into(j: &mut Matrix6xX<f64>, rt: &Matrix3<f64>) {
+    for mut col in j.column_iter_mut() {
+        let v = rt * Vector3::new(col[0], col[1], col[2]);
+        let w = rt * Vector3::new(col[3], col[4], col[5]);
+        col.copy_from_slice(&[v.x, v.y, v.z, w.x, w.y, w.z]);
+    }
+}
+
+/// Geometric Jacobian: column i is [zᵢ × (p − oᵢ); zᵢ] for a revolute joint and [zᵢ; 0] for a
+/// prismatic one, with zᵢ and oᵢ the axis and origin of joint i and p the tool origin.
+pub fn jacobian<'a>(
+    model: &ArmModel,
+    data: &'a mut ArmData,
+    q: &[f64],
+    frame: Frame,
+) -> Result<&'a Matrix6xX<f64>> {
+    check_vector("q", q, model.dof())?;
+    update_frames(model, data, q);
+    let p = data.tool.translation.vector;
+    for (i, link) in model.compiled().iter().enumerate() {
+        let joint = &data.joints[i];
+        let z: Vector3<f64> = joint.rotation.matrix().column(2).into();
+        let col = match link.kind {
+            JointKind::Revolute => {
+                let v = z.cross(&(p - joint.translation.vector));
+                [v.x, v.y, v.z, z.x, z.y, z.z]
+            }
+            JointKind::Prismatic => [z.x, z.y, z.z, 0.0, 0.0, 0.0],
+        };
+        data.jacobian.column_mut(i).copy_from_slice(&col);
+    }
+    if frame == Frame::Tool {
+        let rt = data.tool.rotation.matrix().transpose();
+        rotate_into(&mut data.jacobian, &rt);
+    }
+    Ok(&data.jacobian)
+}
+
+/// Jacobian by Paul's differential-transform method (Paul 1981, §4.6, eq. 4.64–4.67).
+///
+/// The tool pose in each joint frame, U = (n o a p), is built backwards from the tool, with no
+/// world frames; column i is then d = (−nₓp_y + n_ypₓ, −oₓp_y + o_ypₓ, −aₓp_y + a_ypₓ),
+/// δ = (n_z, o_z, a_z) for a revolute joint and d = (n_z, o_z, a_z), δ = 0 for a prismatic one,
+/// giving the tool-frame Jacobian. Kept beside the geometric method as its independent check.
+pub fn jacobian_paul<'a>(
+    model: &ArmModel,
+    data: &'a mut ArmData,
+    q: &[f64],
+    frame: Frame,
+) -> Result<&'a Matrix6xX<f64>> {
+    check_vector("q", q, model.dof())?;
+    let links = model.compiled();
+    let mut u = *model.tool_pose();
+    for i in (0..links.len()).rev() {
+        let link = &links[i];
+        let joint = match link.kind {
+            JointKind::Revolute => Pose::rotation(Vector3::z() * (q[i] + link.offset)),
+            JointKind::Prismatic => Pose::translation(0.0, 0.0, q[i] + link.offset),
+        };
+        u = joint * link.post * u;
+        data.tool_in_joint[i] = u;
+        if let Some(pre) = &link.pre {
+            u = pre * u;
+        }
+    }
+    for (i, link) in links.iter().enumerate() {
+        let u = &data.tool_in_joint[i];
+        let r = u.rotation.matrix();
+        let p = &u.translation.vector;
+        let (n, o, a) = (r.column(0), r.column(1), r.column(2));
+        let col = match link.kind {
+            JointKind::Revolute => [
+                -n.x * p.y + n.y * p.x,
+                -o.x * p.y + o.y * p.x,
+                -a.x * p.y + a.y * p.x,
+                n.z,
+                o.z,
+                a.z,
+            ],
+            JointKind::Prismatic => [n.z, o.z, a.z, 0.0, 0.0, 0.0],
+        };
+        data.jacobian.column_mut(i).copy_from_slice(&col);
+    }
+    if frame == Frame::Base {
+        let world_tool = model.base_pose() * u;
+        let r = *world_tool.rotation.matrix();
+        rotate_into(&mut data.jacobian, &r);
+    }
+    Ok(&data.jacobian)
+}
+
+/// J̇(q, q̇)·q̇ in the world frame: the tool acceleration [a; α] when q̈ = 0.
+///
+/// One forward pass carries the angular velocity ω of each link and the velocity of each joint
+/// origin; the axis rates are żᵢ = ωᵢ₋₁ × zᵢ. Differentiating the geometric columns and summing,
+/// the cross products separate into running sums so the pass needs no per-joint storage:
+/// a = A × p − B + ω × ṗ − D + E with A = Σ żᵢq̇ᵢ, B = Σ żᵢ × oᵢ q̇ᵢ, D = Σ zᵢ × ȯᵢ q̇ᵢ (revolute)
+/// and E = Σ żᵢq̇ᵢ (prismatic); α = A.
+pub fn jacobian_dot_qdot(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &[f64],
+    qd: &[f64],
+) -> Result<Vector6<f64>> {
+    check_vector("q", q, model.dof())?;
+    check_vector("qd", qd, model.dof())?;
+    update_frames(model, data, q);
+    let (mut a, mut b, mut d, mut e) = (
+        Vector3::zeros(),
+        Vector3::zeros(),
+        Vector3::zeros(),
+        Vector3::zeros(),
+    );
+    let mut omega = Vector3::zeros();
+    // Velocity of the last joint origin visited, and that origin.
+    let mut v_origin = Vector3::zeros();
+    let mut origin = data.joints[0].translation.vector;
+    let mut slide = Vector3::zeros();
+    for (i, link) in model.compiled().iter().enumerate() {
+        let joint = &data.joints[i];
+        let o = joint.translation.vector;
+        let z: Vector3<f64> = joint.rotation.matrix().column(2).into();
+        v_origin += omega.cross(&(o - origin)) + slide;
+        origin = o;
+        let z_dot = omega.cross(&z);
+        match link.kind {
+            JointKind::Revolute => {
+                a += z_dot * qd[i];
+                b += z_dot.cross(&o) * qd[i];
+                d += z.cross(&v_origin) * qd[i];
+                omega += z * qd[i];
+                slide = Vector3::zeros();
+            }
+            JointKind::Prismatic => {
+                e += z_dot * qd[i];
+                slide = z * qd[i];
+            }
+        }
+    }
+    let p = data.tool.translation.vector;
+    let p_dot = v_origin + omega.cross(&(p - origin)) + slide;
+    let lin = a.cross(&p) - b + omega.cross(&p_dot) - d + e;
+    Ok(Vector6::new(lin.x, lin.y, lin.z, a.x, a.y, a.z))
+}
+
+/// Manipulability measures of a 6×n Jacobian.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Manipulability {
+    /// Yoshikawa's w = √det(JJᵀ) (zero when n < 6).
+    pub yoshikawa: f64,
+    /// σ_min / σ_max, the inverse condition number.
+    pub inverse_condition: f64,
+    /// σ_min, the smallest of the six singular values.
+    pub min_singular: f64,
+}
+
+/// The six singular values of J, largest first. For n ≤ 6 they come from the SVD of J padded with
+/// zero columns (exact down to round-off); for n > 6 from the eigenvalues of JJᵀ.
+fn singular_values(j: &Matrix6xX<f64>) -> Vector6<f64> {
+    let mut s = if j.ncols() <= 6 {
+        let mut square = Matrix6::zeros();
+        square.columns_mut(0, j.ncols()).copy_from(j);
+        square.singular_values()
+    } else {
+        (j * j.transpose())
+            .symmetric_eigenvalues()
+            .map(|l| l.max(0.0).sqrt())
+    };
+    s.as_mut_slice().sort_by(|x, y| y.total_cmp(x));
+    s
+}
+
+/// Yoshikawa manipulability, inverse condition number and minimum singular value.
+pub fn manipulability(j: &Matrix6xX<f64>) -> Manipulability {
+    let s = singular_values(j);
+    let (max, min) = (s[0], s[5]);
+    Manipulability {
+        yoshikawa: s.iter().product(),
+        inverse_condition: if max > 0.0 { min / max } else { 0.0 },
+        min_singular: min,
+    }
+}
+
+/// Gains of the singularity-robust inverse: damping k = k₀(1 − w/w₀)² when w < w₀, else 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SrGains {
+    pub k0: f64,
+    pub w0: f64,
+}
+
+impl SrGains {
+    pub fn validate(&self) -> Result<()> {
+        if !(self.k0.is_finite() && self.k0 >= 0.0) {
+            return Err(Error::InvalidArgument {
+                arg: "k0",
+                expected: "a finite number ≥ 0".into(),
+                got: self.k0.to_string(),
+            });
+        }
+        if !(self.w0.is_finite() && self.w0 > 0.0) {
+            return Err(Error::InvalidArgument {
+                arg: "w0",
+                expected: "a finite number > 0".into(),
+                got: self.w0.to_string(),
+            });
+        }
+        Ok(())
+    }
+
+    /// The damping factor k for manipulability w (Nakamura & Hanafusa 1986, eq. 27).
+    pub fn damping(&self, w: f64) -> f64 {
+        if w < self.w0 {
+            self.k0 * (1.0 - w / self.w0).powi(2)
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Singularity-robust inverse J* = Jᵀ(JJᵀ + kI)⁻¹ (n×6) and the damping k used.
+pub fn sr_inverse<'a>(
+    j: &Matrix6xX<f64>,
+    gains: &SrGains,
+    out: &'a mut OMatrix<f64, Dyn, U6>,
+) -> Result<(&'a OMatrix<f64, Dyn, U6>, f64)> {
+    gains.validate()?;
+    let jjt: Matrix6<f64> = j * j.transpose();
+    let w = jjt.determinant().max(0.0).sqrt();
+    let k = gains.damping(w);
+    let chol = (jjt + Matrix6::identity() * k)
+        .cholesky()
+        .ok_or_else(|| Error::Singular {
+            what: "Jacobian",
+            detail: format!(
+                "JJᵀ + kI is not positive definite (w = {w:.3e}, k = {k:.3e}); raise k0 or w0"
+            ),
+        })?;
+    // J* = Jᵀ (JJᵀ + kI)⁻¹, computed as (JJᵀ + kI)⁻¹ J transposed: the matrix is symmetric.
+    let mut x = j.clone_owned();
+    chol.solve_mut(&mut x);
+    out.copy_from(&x.transpose());
+    Ok((out, k))
+}
+
+/// One resolved-rate step: q̇ = J⁻¹·ẋ (plain inverse, square arms) or q̇ = J*·ẋ (singularity-robust,
+/// when `gains` is given), with ẋ = [v; ω] in the world frame; writes q̇ into `qd` and q + q̇·dt into
+/// `q_next`, and returns the damping used (0 for the plain inverse).
+pub fn resolved_rate_step(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &[f64],
+    xdot: &Vector6<f64>,
+    dt: f64,
+    gains: Option<&SrGains>,
+    qd: &mut [f64],
+    q_next: &mut [f64],
+) -> Result<f64> {
+    if let Some(i) = xdot.iter().position(|v| !v.is_finite()) {
+        return Err(Error::NonFinite {
+            arg: "xdot",
+            index: i,
+            value: xdot[i],
+        });
+    }
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(Error::InvalidArgument {
+            arg: "dt",
+            expected: "a finite time step > 0 s".into(),
+            got: dt.to_string(),
+        });
+    }
+    check_len("qd", qd, model.dof())?;
+    check_len("q_next", q_next, model.dof())?;
+    jacobian(model, data, q, Frame::Base)?;
+    let k = match gains {
+        Some(g) => {
+            let ArmData {
+                jacobian, inverse, ..
+            } = data;
+            let (inv, k) = sr_inverse(jacobian, g, inverse)?;
+            qd.copy_from_slice((inv * xdot).as_slice());
+            k
+        }
+        None => {
+            if model.dof() != 6 {
+                return Err(Error::InvalidArgument {
+                    arg: "gains",
+                    expected: "singularity-robust gains: the plain inverse needs a square (6-joint) Jacobian".into(),
+                    got: format!("{} joints", model.dof()),
+                });
+            }
+            let square: Matrix6<f64> = data.jacobian.fixed_columns::<6>(0).into();
+            let rate = square
+                .lu()
+                .solve(xdot)
+                .filter(|r| r.iter().all(|v| v.is_finite()))
+                .ok_or_else(|| Error::Singular {
+                    what: "Jacobian",
+                    detail:
+                        "J is singular at this configuration; use the singularity-robust inverse"
+                            .into(),
+                })?;
+            qd.copy_from_slice(rate.as_slice());
+            0.0
+        }
+    };
+    for ((next, &q0), &rate) in q_next.iter_mut().zip(q).zip(qd.iter()) {
+        *next = q0 + rate * dt;
+    }
+    Ok(k)
+}

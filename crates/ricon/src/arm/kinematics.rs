@@ -1,0 +1,94 @@
+//! Forward kinematics: T = base · A₁(q₁) ⋯ Aₙ(qₙ) · tool, and every intermediate frame
+//! (Paul 1981, §2.6; SCOPE 2.5–2.6).
+
+use nalgebra::{Matrix3, Matrix4, Rotation3, Translation3};
+
+use super::data::ArmData;
+use super::model::{ArmModel, CompiledLink, JointKind};
+use crate::error::{check_vector, Result};
+use crate::spatial::Pose;
+
+/// J(q)·S for one link: a z rotation (or z translation) applied to the fixed part S. Only the first
+/// two rows of S mix under Rz, so this costs 12 products instead of a full pose product.
+#[inline(always)]
+fn joint_motion(link: &CompiledLink, q: f64) -> Pose {
+    let s = &link.post;
+    let q = q + link.offset;
+    match link.kind {
+        JointKind::Revolute => {
+            let (sn, cs) = q.sin_cos();
+            let r = s.rotation.matrix();
+            let t = &s.translation.vector;
+            let rot = Matrix3::new(
+                cs * r[(0, 0)] - sn * r[(1, 0)],
+                cs * r[(0, 1)] - sn * r[(1, 1)],
+                cs * r[(0, 2)] - sn * r[(1, 2)],
+                sn * r[(0, 0)] + cs * r[(1, 0)],
+                sn * r[(0, 1)] + cs * r[(1, 1)],
+                sn * r[(0, 2)] + cs * r[(1, 2)],
+                r[(2, 0)],
+                r[(2, 1)],
+                r[(2, 2)],
+            );
+            Pose::from_parts(
+                Translation3::new(cs * t.x - sn * t.y, sn * t.x + cs * t.y, t.z),
+                Rotation3::from_matrix_unchecked(rot),
+            )
+        }
+        JointKind::Prismatic => {
+            let mut p = *s;
+            p.translation.vector.z += q;
+            p
+        }
+    }
+}
+
+/// Fill `data` with every frame for joint values `q` (unchecked: `q` has `model.dof()` finite
+/// entries).
+pub(crate) fn update_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
+    let mut t = *model.base_pose();
+    data.frames[0] = t;
+    for (i, link) in model.compiled().iter().enumerate() {
+        let joint = match &link.pre {
+            Some(pre) => t * pre,
+            None => t,
+        };
+        data.joints[i] = joint;
+        t = joint * joint_motion(link, q[i]);
+        data.frames[i + 1] = t;
+    }
+    data.tool = t * model.tool_pose();
+}
+
+/// World pose of the tool, base·⁰Tₙ·tool, as a homogeneous transform. `q` has one value per joint.
+pub fn forward_kinematics(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Result<Matrix4<f64>> {
+    check_vector("q", q, model.dof())?;
+    update_frames(model, data, q);
+    Ok(data.tool.to_homogeneous())
+}
+
+/// World poses of frames 0..=n followed by the tool frame (n + 2 transforms).
+pub fn link_frames(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &[f64],
+    out: &mut [Matrix4<f64>],
+) -> Result<()> {
+    check_vector("q", q, model.dof())?;
+    let expected = model.dof() + 2;
+    if out.len() != expected {
+        return Err(crate::Error::Shape {
+            arg: "out",
+            expected: format!("({expected}, 4, 4)"),
+            got: format!("({}, 4, 4)", out.len()),
+        });
+    }
+    update_frames(model, data, q);
+    for (o, f) in out
+        .iter_mut()
+        .zip(data.frames.iter().chain(std::iter::once(&data.tool)))
+    {
+        *o = f.to_homogeneous();
+    }
+    Ok(())
+}

@@ -1,0 +1,16 @@
+//! Serial manipulators: the model, forward kinematics, Jacobians and inverse kinematics.
+
+pub mod data;
+pub mod ik;
+pub mod jacobian;
+pub mod kinematics;
+pub mod model;
+pub mod models;
+
+pub use data::ArmData;
+pub use jacobian::{
+    jacobian, jacobian_dot_qdot, jacobian_paul, manipulability, resolved_rate_step, sr_inverse,
+    Frame, Manipulability, SrGains,
+};
+pub use kinematics::{forward_kinematics, link_frames};
+pub use model::{Actuator, ArmModel, Geometry, Inertial, JointKind, Link};

@@ -1,0 +1,95 @@
+//! Batch execution: apply a per-row function to N rows, in parallel over all cores above a size
+//! threshold (rayon), with the same results as the serial loop.
+
+use rayon::prelude::*;
+
+use crate::error::{Error, Result};
+
+/// Below this many rows a batch runs on the calling thread: spawning costs more than it saves.
+pub const PARALLEL_THRESHOLD: usize = 256;
+
+/// Apply `f(data, input_row, output_row)` to each of the `input.len() / in_width` rows.
+///
+/// `init` makes one workspace per worker (never one per row). Errors are reported for the first
+/// failing row, wrapped in [`Error::Row`], whatever the scheduling.
+pub fn map_rows<D, I, F>(
+    input: &[f64],
+    in_width: usize,
+    output: &mut [f64],
+    out_width: usize,
+    init: I,
+    f: F,
+) -> Result<()>
+where
+    I: Fn() -> D + Sync + Send,
+    F: Fn(&mut D, &[f64], &mut [f64]) -> Result<()> + Sync + Send,
+{
+    let rows = input.len() / in_width.max(1);
+    if input.len() != rows * in_width || output.len() != rows * out_width {
+        return Err(Error::Shape {
+            arg: "out",
+            expected: format!("{} values for {rows} rows of {out_width}", rows * out_width),
+            got: format!("{} values", output.len()),
+        });
+    }
+    let wrap = |row: usize, e: Error| Error::Row {
+        row,
+        source: Box::new(e),
+    };
+    if rows < PARALLEL_THRESHOLD {
+        let mut data = init();
+        for (row, (x, y)) in input
+            .chunks(in_width)
+            .zip(output.chunks_mut(out_width))
+            .enumerate()
+        {
+            f(&mut data, x, y).map_err(|e| wrap(row, e))?;
+        }
+        return Ok(());
+    }
+    let first_error = input
+        .par_chunks(in_width)
+        .zip(output.par_chunks_mut(out_width))
+        .enumerate()
+        .map_init(init, |data, (row, (x, y))| {
+            f(data, x, y).err().map(|e| (row, e))
+        })
+        .find_map_first(|failure| failure);
+    match first_error {
+        Some((row, e)) => Err(wrap(row, e)),
+        None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parallel_equals_serial_and_reports_first_bad_row() {
+        let n = 3 * PARALLEL_THRESHOLD;
+        let input: Vec<f64> = (0..2 * n).map(|i| i as f64).collect();
+        let square = |_: &mut (), x: &[f64], y: &mut [f64]| {
+            if x[0] < 0.0 {
+                return Err(Error::InvalidArgument {
+                    arg: "x",
+                    expected: "≥ 0".into(),
+                    got: x[0].to_string(),
+                });
+            }
+            y[0] = x[0] * x[1];
+            Ok(())
+        };
+        let mut out = vec![0.0; n];
+        map_rows(&input, 2, &mut out, 1, || (), square).unwrap();
+        assert!(out
+            .iter()
+            .enumerate()
+            .all(|(i, &v)| v == (2 * i * (2 * i + 1)) as f64));
+        let mut bad = input.clone();
+        bad[2 * 500] = -1.0;
+        bad[2 * 700] = -1.0;
+        let e = map_rows(&bad, 2, &mut out, 1, || (), square).unwrap_err();
+        assert!(matches!(e, Error::Row { row: 500, .. }), "{e}");
+    }
+}

@@ -1,0 +1,21 @@
+//! Spatial mathematics: homogeneous transforms, orientation sets and differential motion
+//! (Paul 1981, chapters 1 and 4; SCOPE 2.2, 2.4, 3.2–3.5).
+//!
+//! Public functions take and return nalgebra `Matrix4` homogeneous transforms and `Matrix3`
+//! rotation matrices. Hot paths inside the crate use [`Pose`], the same rigid motion stored as a
+//! rotation matrix and a translation, which multiplies in 36 products instead of 64.
+
+pub mod angle_axis;
+pub mod differential;
+pub mod euler;
+pub mod quaternion;
+pub mod transform;
+
+pub use angle_axis::{angle_axis, rot_axis};
+pub use differential::{delta_matrix, delta_to_frame, tr2delta, Differential};
+pub use euler::{euler_zyz, rpy, to_euler_zyz, to_rpy};
+pub use quaternion::{from_quaternion, to_quaternion};
+pub use transform::{
+    check_rotation, check_transform, homogeneous, inverse, pose_from_matrix, rot_x, rot_y, rot_z,
+    trans, Pose,
+};
