@@ -213,18 +213,25 @@ fn joint_limits_are_respected_when_asked() {
             assert!(matches!(sol.failure, Some(Failure::JointLimit { .. })));
         }
     }
-    // qn is the right-arm, elbow-up, no-flip branch and lies within the limits (θ3 = −π).
-    let run = ik
+    // qn is the right-arm, elbow-up, flipped branch (as in the Robotics Toolbox) and lies within
+    // the limits (θ3 = −π).
+    let ruf = ik
         .solve(
             &puma,
             &mut data,
             &t,
-            Config::parse("run").unwrap(),
+            Config::parse("ruf").unwrap(),
             &options,
         )
         .unwrap();
-    assert!(run.success);
-    assert!((run.q[2] + PI).abs() < 1e-9 && (run.q[1] - PI / 4.0).abs() < 1e-9);
+    assert!(ruf.success, "{:?} {:?}", ruf.failure, ruf.q);
+    let qn = puma.configuration("qn").unwrap();
+    assert!(
+        (0..6).all(|i| angle_diff(ruf.q[i], qn[i]) < 1e-9),
+        "{:?}",
+        ruf.q
+    );
+    assert!((ruf.q[2] + PI).abs() < 1e-9);
 }
 
 #[test]

@@ -16,6 +16,8 @@ pub struct ArmData {
     pub(crate) tool: Pose,
     /// Pose of the tool in each joint frame, for Paul's differential-transform Jacobian.
     pub(crate) tool_in_joint: Vec<Pose>,
+    /// sin and cos of each joint angle, taken ahead of the chain of products.
+    pub(crate) sincos: Vec<(f64, f64)>,
     pub(crate) jacobian: Matrix6xX<f64>,
     /// n×6 result of the singularity-robust inverse.
     pub(crate) inverse: OMatrix<f64, Dyn, U6>,
@@ -29,6 +31,7 @@ impl ArmData {
             frames: vec![Pose::identity(); n + 1],
             tool: Pose::identity(),
             tool_in_joint: vec![Pose::identity(); n],
+            sincos: vec![(0.0, 1.0); n],
             jacobian: Matrix6xX::zeros(n),
             inverse: OMatrix::<f64, Dyn, U6>::zeros(n),
         }

@@ -4,7 +4,7 @@
 use nalgebra::{Matrix3, Matrix4, Rotation3, Translation3};
 
 use super::data::ArmData;
-use super::model::{ArmModel, CompiledLink, JointKind};
+use super::model::{ArmModel, CompiledLink, DhFactors, JointKind};
 use crate::error::{check_vector, Result};
 use crate::spatial::Pose;
 
@@ -43,18 +43,43 @@ fn joint_motion(link: &CompiledLink, q: f64) -> Pose {
     }
 }
 
+/// T·Rz(θ)·Tz(d)·Tx(a)·Rx(α) written out on the columns (x, y, z, p) of T: 30 products instead of
+/// the 52 of the general path.
+#[inline(always)]
+fn dh_step(t: &Pose, f: &DhFactors, (s, c): (f64, f64)) -> Pose {
+    let r = t.rotation.matrix();
+    let (x, y, z) = (r.column(0), r.column(1), r.column(2));
+    let x1 = x * c + y * s;
+    let y1 = y * c - x * s;
+    let y2 = y1 * f.cos_alpha + z * f.sin_alpha;
+    let z2 = z * f.cos_alpha - y1 * f.sin_alpha;
+    let p = t.translation.vector + x1 * f.a + z * f.d;
+    Pose::from_parts(
+        Translation3::from(p),
+        Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x1, y2, z2])),
+    )
+}
+
 /// Fill `data` with every frame for joint values `q` (unchecked: `q` has `model.dof()` finite
-/// entries).
+/// entries). The joint angles' sines and cosines are taken first, apart from the chain of
+/// products, so the processor overlaps them.
 pub(crate) fn update_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
+    let links = model.compiled();
+    for ((sc, link), &qi) in data.sincos.iter_mut().zip(links).zip(q) {
+        *sc = (qi + link.offset).sin_cos();
+    }
     let mut t = *model.base_pose();
     data.frames[0] = t;
-    for (i, link) in model.compiled().iter().enumerate() {
+    for (i, link) in links.iter().enumerate() {
         let joint = match &link.pre {
             Some(pre) => t * pre,
             None => t,
         };
         data.joints[i] = joint;
-        t = joint * joint_motion(link, q[i]);
+        t = match (&link.dh, link.kind) {
+            (Some(f), JointKind::Revolute) => dh_step(&joint, f, data.sincos[i]),
+            _ => joint * joint_motion(link, q[i]),
+        };
         data.frames[i + 1] = t;
     }
     data.tool = t * model.tool_pose();

@@ -168,7 +168,19 @@ pub(crate) struct CompiledLink {
     /// P, or `None` when it is the identity (standard DH), to skip a product.
     pub pre: Option<Pose>,
     pub post: Pose,
+    /// S in the factored form Tz(d)·Tx(a)·Rx(α) when it has it (revolute DH and MDH links), for
+    /// the fast product in forward kinematics.
+    pub dh: Option<DhFactors>,
     pub offset: f64,
+}
+
+/// S = Tz(d)·Tx(a)·Rx(α), stored as (a, d, cos α, sin α).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct DhFactors {
+    pub a: f64,
+    pub d: f64,
+    pub cos_alpha: f64,
+    pub sin_alpha: f64,
 }
 
 /// A serial manipulator: an ordered chain of links between a base and a tool transform.
@@ -289,10 +301,26 @@ fn compile(index: usize, link: &Link) -> Result<CompiledLink> {
             (Some(pose_from_matrix(origin) * turn), turn.inverse())
         }
     };
+    let dh = match (link.kind, &link.geometry) {
+        (JointKind::Revolute, Geometry::StandardDh { a, alpha, d, .. }) => Some(DhFactors {
+            a: *a,
+            d: *d,
+            cos_alpha: alpha.cos(),
+            sin_alpha: alpha.sin(),
+        }),
+        (JointKind::Revolute, Geometry::ModifiedDh { d, .. }) => Some(DhFactors {
+            a: 0.0,
+            d: *d,
+            cos_alpha: 1.0,
+            sin_alpha: 0.0,
+        }),
+        _ => None,
+    };
     Ok(CompiledLink {
         kind: link.kind,
         pre,
         post,
+        dh,
         offset: link.offset,
     })
 }

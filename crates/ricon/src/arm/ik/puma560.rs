@@ -12,8 +12,10 @@
 //!   r = cosθ₁·pₓ + sinθ₁·p_y ≥ 0 (the zero configuration is right-handed), **left** otherwise;
 //! - *elbow*: **up** when the elbow (joint-3 axis) lies above the line from the shoulder to the
 //!   wrist centre, **down** otherwise;
-//! - *wrist*: **no flip** when sin θ₅ ≥ 0, **flip** when sin θ₅ < 0 (θ₄ turned by π, θ₅ negated,
-//!   θ₆ turned by π).
+//! - *wrist*: **no flip** when sin θ₅ ≤ 0, **flip** when sin θ₅ > 0 (θ₄ turned by π, θ₅ negated,
+//!   θ₆ turned by π). This is Lee & Ziegler's indicator carried over to Paul's link twists (which
+//!   are the negatives of Lee's), and the labels agree with the Robotics Toolbox's `ikine_a`; the
+//!   nominal pose qn is thus "ruf".
 //!
 //! **Wrist singularity** (θ₅ = 0, axes 4 and 6 aligned): only θ₄ + θ₆ is defined. θ₄ is then taken
 //! from the caller's reference configuration (`theta4_ref`, default 0) — so a path through the
@@ -123,7 +125,7 @@ impl Config {
         Config {
             right: r >= 0.0,
             up: above,
-            flip: theta[4].sin() < 0.0,
+            flip: theta[4].sin() > 0.0,
         }
     }
 }
@@ -200,6 +202,9 @@ pub struct Dimensions {
     pub d4: f64,
     d1: f64,
     d6: f64,
+    /// Forearm length √(a₃² + d₄²) and its angle β = atan2(d₄, a₃) in the arm plane.
+    l3: f64,
+    beta: f64,
     offsets: [f64; 6],
     limits: [(f64, f64); 6],
     base_inv: Pose,
@@ -207,12 +212,25 @@ pub struct Dimensions {
 }
 
 /// Options of a solve.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct IkOptions {
     /// θ₄ to use at the wrist singularity (rad, before offsets), normally the current joint 4.
     pub theta4_ref: f64,
     /// Fail branches outside the joint limits (trying ±2π first), instead of ignoring limits.
     pub respect_limits: bool,
+    /// Check every branch by forward kinematics and report its residuals (on by default); when
+    /// off, the residual fields are NaN, meaning "not computed".
+    pub residuals: bool,
+}
+
+impl Default for IkOptions {
+    fn default() -> Self {
+        IkOptions {
+            theta4_ref: 0.0,
+            respect_limits: false,
+            residuals: true,
+        }
+    }
 }
 
 /// Closed-form inverse kinematics for one PUMA-type model.
@@ -221,18 +239,41 @@ pub struct Puma560Ik {
     dims: Dimensions,
 }
 
+/// The angle in (−π, π]. The solver's angles are within a few turns, so subtracting turns is far
+/// cheaper than the floating-point remainder.
 fn wrap(angle: f64) -> f64 {
-    let a = (angle + PI).rem_euclid(2.0 * PI) - PI;
-    if a <= -PI {
-        a + 2.0 * PI
+    const TURN: f64 = 2.0 * PI;
+    let mut a = if angle.abs() > 4.0 * PI {
+        angle % TURN
     } else {
-        a
+        angle
+    };
+    while a > PI {
+        a -= TURN;
     }
+    while a <= -PI {
+        a += TURN;
+    }
+    a
 }
 
 fn near(x: f64, y: f64) -> bool {
     (x - y).abs() < 1e-12
 }
+
+const UNSOLVED: IkSolution = IkSolution {
+    q: [f64::NAN; 6],
+    config: Config {
+        right: false,
+        up: false,
+        flip: false,
+    },
+    success: false,
+    position_error: f64::NAN,
+    rotation_error: f64::NAN,
+    wrist_singular: false,
+    failure: None,
+};
 
 impl Puma560Ik {
     /// Read the dimensions off `model`, or say which link does not fit the PUMA structure.
@@ -301,6 +342,8 @@ impl Puma560Ik {
                 d4: d[3],
                 d1: d[0],
                 d6: d[5],
+                l3: a[2].hypot(d[3]),
+                beta: d[3].atan2(a[2]),
                 offsets,
                 limits,
                 base_inv: model.base_pose().inverse(),
@@ -333,20 +376,14 @@ impl Puma560Ik {
         let p = w.translation.vector;
         let r06 = w.rotation.matrix();
 
-        let mut out = [IkSolution {
-            q: [f64::NAN; 6],
-            config: Config::ALL[0],
-            success: false,
-            position_error: f64::NAN,
-            rotation_error: f64::NAN,
-            wrist_singular: false,
-            failure: None,
-        }; 8];
-        let l3 = dims.a3.hypot(dims.d4);
-        let beta = dims.d4.atan2(dims.a3);
-        let radius = p.x.hypot(p.y);
+        let mut out = [UNSOLVED; 8];
+        for (k, c) in Config::ALL.iter().enumerate() {
+            out[k].config = *c;
+        }
+        let radius = (p.x * p.x + p.y * p.y).sqrt();
         let phi = p.y.atan2(p.x);
         for right in [false, true] {
+            let arm = |c: &Config| c.right == right;
             // θ₁ from pₓ sinθ₁ − p_y cosθ₁ = d₃.
             let ratio = dims.d3 / radius;
             let theta1 = if radius < 1e-12 && dims.d3.abs() < 1e-12 {
@@ -357,13 +394,11 @@ impl Puma560Ik {
                     PI
                 }
             } else if ratio.abs() > 1.0 + REACH_SLACK {
-                for c in Config::ALL.iter().filter(|c| c.right == right) {
-                    out[c.index()].config = *c;
-                    out[c.index()].failure = Some(Failure::InsideShoulderOffset {
-                        radius,
-                        offset: dims.d3.abs(),
-                    });
-                }
+                let failure = Failure::InsideShoulderOffset {
+                    radius,
+                    offset: dims.d3.abs(),
+                };
+                mark(&mut out, arm, failure);
                 continue;
             } else {
                 let s = ratio.clamp(-1.0, 1.0).asin();
@@ -376,37 +411,30 @@ impl Puma560Ik {
             let (s1, c1) = theta1.sin_cos();
             let r = c1 * p.x + s1 * p.y;
             let h = p.z;
-            let reach = r.hypot(h);
-            let cos_gamma = (reach * reach - dims.a2 * dims.a2 - l3 * l3) / (2.0 * dims.a2 * l3);
+            let reach = (r * r + h * h).sqrt();
+            let cos_gamma =
+                (reach * reach - dims.a2 * dims.a2 - dims.l3 * dims.l3) / (2.0 * dims.a2 * dims.l3);
+            if cos_gamma.abs() > 1.0 + REACH_SLACK {
+                let (min, max) = ((dims.a2 - dims.l3).abs(), dims.a2 + dims.l3);
+                mark(
+                    &mut out,
+                    arm,
+                    Failure::OutOfReach {
+                        distance: reach,
+                        min,
+                        max,
+                    },
+                );
+                continue;
+            }
+            let gamma_mag = cos_gamma.clamp(-1.0, 1.0).acos();
+            let shoulder = h.atan2(r);
             for up in [true, false] {
-                let configs = [
-                    Config {
-                        right,
-                        up,
-                        flip: false,
-                    },
-                    Config {
-                        right,
-                        up,
-                        flip: true,
-                    },
-                ];
-                if cos_gamma.abs() > 1.0 + REACH_SLACK {
-                    for c in configs {
-                        out[c.index()].config = c;
-                        out[c.index()].failure = Some(Failure::OutOfReach {
-                            distance: reach,
-                            min: (dims.a2 - l3).abs(),
-                            max: dims.a2 + l3,
-                        });
-                    }
-                    continue;
-                }
                 // Elbow up: sin(θ₃ + β) < 0 for a right arm, > 0 for a left arm.
-                let gamma_mag = cos_gamma.clamp(-1.0, 1.0).acos();
                 let gamma = if up == right { -gamma_mag } else { gamma_mag };
-                let theta3 = gamma - beta;
-                let theta2 = h.atan2(r) - (l3 * gamma.sin()).atan2(dims.a2 + l3 * gamma.cos());
+                let (sg, cg) = gamma.sin_cos();
+                let theta3 = gamma - dims.beta;
+                let theta2 = shoulder - (dims.l3 * sg).atan2(dims.a2 + dims.l3 * cg);
                 let (s23, c23) = (theta2 + theta3).sin_cos();
                 // R₀³ = Rz(θ₁)·Rx(90°)·Rz(θ₂ + θ₃)·Rx(−90°), written out.
                 let r03 = Matrix3::new(
@@ -421,16 +449,12 @@ impl Puma560Ik {
                     c23,
                 );
                 let m = r03.transpose() * r06;
-                for c in configs {
-                    out[c.index()] = self.wrist(
-                        model,
-                        data,
-                        &target,
-                        [theta1, theta2, theta3],
-                        &m,
-                        c,
-                        options,
-                    );
+                let (wrist, singular) = wrist_angles(&m, options.theta4_ref + dims.offsets[3]);
+                for (flip, [t4, t5, t6]) in [(false, wrist), (true, flipped(wrist))] {
+                    let config = Config { right, up, flip };
+                    let theta = [theta1, theta2, theta3, t4, t5, t6];
+                    out[config.index()] =
+                        self.finish(model, data, &target, theta, config, singular, options);
                 }
             }
         }
@@ -449,34 +473,19 @@ impl Puma560Ik {
         Ok(self.solve_all(model, data, t, options)?[config.index()])
     }
 
-    /// θ₄, θ₅, θ₆ from R₃⁶ = Rz(θ₄)·Ry(−θ₅)·Rz(θ₆), then offsets, limits and residuals.
+    /// Joint values from DH angles: offsets removed, wrapped, limits applied, residuals computed.
     #[allow(clippy::too_many_arguments)]
-    fn wrist(
+    fn finish(
         &self,
         model: &ArmModel,
         data: &mut ArmData,
         target: &Pose,
-        arm: [f64; 3],
-        m: &Matrix3<f64>,
+        theta: [f64; 6],
         config: Config,
+        wrist_singular: bool,
         options: &IkOptions,
     ) -> IkSolution {
         let dims = &self.dims;
-        let sin5 = m[(0, 2)].hypot(m[(1, 2)]);
-        let wrist_singular = sin5 < WRIST_SINGULAR;
-        let theta4 = if wrist_singular {
-            options.theta4_ref + dims.offsets[3] + if config.flip { PI } else { 0.0 }
-        } else {
-            (-m[(1, 2)]).atan2(-m[(0, 2)]) + if config.flip { PI } else { 0.0 }
-        };
-        // Rz(−θ₄)·R₃⁶ = Ry(−θ₅)·Rz(θ₆).
-        let (s4, c4) = theta4.sin_cos();
-        let n02 = c4 * m[(0, 2)] + s4 * m[(1, 2)];
-        let n10 = -s4 * m[(0, 0)] + c4 * m[(1, 0)];
-        let n11 = -s4 * m[(0, 1)] + c4 * m[(1, 1)];
-        let theta5 = (-n02).atan2(m[(2, 2)]);
-        let theta6 = n10.atan2(n11);
-        let theta = [arm[0], arm[1], arm[2], theta4, theta5, theta6];
         let mut q = [0.0; 6];
         for i in 0..6 {
             q[i] = wrap(theta[i] - dims.offsets[i]);
@@ -485,10 +494,8 @@ impl Puma560Ik {
         if options.respect_limits {
             for (i, qi) in q.iter_mut().enumerate() {
                 let (lower, upper) = dims.limits[i];
-                if let Some(v) = [*qi, *qi - 2.0 * PI, *qi + 2.0 * PI]
-                    .into_iter()
-                    .find(|v| (lower..=upper).contains(v))
-                {
+                let candidates = [*qi, *qi - 2.0 * PI, *qi + 2.0 * PI];
+                if let Some(v) = candidates.into_iter().find(|v| (lower..=upper).contains(v)) {
                     *qi = v;
                 } else if failure.is_none() {
                     failure = Some(Failure::JointLimit {
@@ -500,8 +507,12 @@ impl Puma560Ik {
                 }
             }
         }
-        update_frames(model, data, &q);
-        let (position_error, rotation_error) = pose_error(&data.tool, target);
+        let (position_error, rotation_error) = if options.residuals {
+            update_frames(model, data, &q);
+            pose_error(&data.tool, target)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
         IkSolution {
             q,
             config,
@@ -512,6 +523,39 @@ impl Puma560Ik {
             failure,
         }
     }
+}
+
+/// Mark every branch selected by `which` as failed.
+fn mark(out: &mut [IkSolution; 8], which: impl Fn(&Config) -> bool, failure: Failure) {
+    for sol in out.iter_mut().filter(|s| which(&s.config)) {
+        sol.failure = Some(failure);
+    }
+}
+
+/// The no-flip wrist (θ₄, θ₅, θ₆) from R₃⁶ = Rz(θ₄)·Ry(−θ₅)·Rz(θ₆), and whether it is singular.
+///
+/// θ₄ = atan2(m₁₂, m₀₂) (so sin θ₅ ≤ 0), or `theta4_ref` when |sin θ₅| < 1e-12; θ₅ and θ₆ then
+/// follow from Rz(−θ₄)·R₃⁶ = Ry(−θ₅)·Rz(θ₆), consistent with the θ₄ chosen.
+fn wrist_angles(m: &Matrix3<f64>, theta4_ref: f64) -> ([f64; 3], bool) {
+    let sin5 = (m[(0, 2)] * m[(0, 2)] + m[(1, 2)] * m[(1, 2)]).sqrt();
+    let singular = sin5 < WRIST_SINGULAR;
+    let (theta4, (s4, c4)) = if singular {
+        (theta4_ref, theta4_ref.sin_cos())
+    } else {
+        (
+            m[(1, 2)].atan2(m[(0, 2)]),
+            (m[(1, 2)] / sin5, m[(0, 2)] / sin5),
+        )
+    };
+    let n02 = c4 * m[(0, 2)] + s4 * m[(1, 2)];
+    let n10 = -s4 * m[(0, 0)] + c4 * m[(1, 0)];
+    let n11 = -s4 * m[(0, 1)] + c4 * m[(1, 1)];
+    ([theta4, (-n02).atan2(m[(2, 2)]), n10.atan2(n11)], singular)
+}
+
+/// The flipped wrist: Rz(θ₄ + π)·Ry(θ₅)·Rz(θ₆ + π) is the same rotation as Rz(θ₄)·Ry(−θ₅)·Rz(θ₆).
+fn flipped([t4, t5, t6]: [f64; 3]) -> [f64; 3] {
+    [t4 + PI, -t5, t6 + PI]
 }
 
 /// Position error (m) and rotation angle (rad) between two poses. The angle comes from the chord
