@@ -42,7 +42,7 @@ pub enum Error {
         got: String,
     },
     /// A joint value violates the joint's limits where limits are asked to be respected.
-    #[error("{arg}: joint {joint} = {value} is outside its limits [{lower}, {upper}]")]
+    #[error("{arg}[{joint}] = {value} is outside its joint limits [{lower}, {upper}]")]
     JointLimit {
         arg: &'static str,
         joint: usize,

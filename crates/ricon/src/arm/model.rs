@@ -79,7 +79,7 @@ impl Default for Inertial {
 /// With gear ratio G (motor turns per joint turn, its sign giving the drive direction), the joint
 /// sees the motor inertia G²·Jm and the friction torque G·τf(G·q̇), where the motor-side friction
 /// is τf(ω) = B·ω + Tc⁺ for ω > 0 and B·ω + Tc⁻ for ω < 0 (Tc⁻ ≤ 0 ≤ Tc⁺).
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Actuator {
     /// Motor rotor inertia Jm (kg·m²).
     pub motor_inertia: f64,
@@ -91,6 +91,19 @@ pub struct Actuator {
     pub coulomb_positive: f64,
     /// Coulomb friction for negative motor speed, Tc⁻ ≤ 0 (N·m).
     pub coulomb_negative: f64,
+}
+
+impl Default for Actuator {
+    /// A direct drive with no motor inertia or friction: no effect on the dynamics.
+    fn default() -> Self {
+        Actuator {
+            motor_inertia: 0.0,
+            gear_ratio: 1.0,
+            viscous: 0.0,
+            coulomb_positive: 0.0,
+            coulomb_negative: 0.0,
+        }
+    }
 }
 
 /// One link of a serial arm: its geometry, joint and physical parameters.
@@ -502,7 +515,7 @@ impl fmt::Display for ArmModel {
             } else {
                 format!("[{lo:.3}, {hi:.3}]")
             };
-            writeln!(f, "{j:>3} {kind:<4} {form:<8} {c1:>10} {c2:>10} {c3:>10} {c4:>10} {offset:>9} {limits:>18}")?;
+            writeln!(f, "{:>3} {kind:<4} {form:<8} {c1:>10} {c2:>10} {c3:>10} {c4:>10} {offset:>9} {limits:>18}", j + 1)?;
         }
         Ok(())
     }

@@ -29,7 +29,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use nalgebra::{Matrix3, Matrix4, Vector3};
+use nalgebra::{Complex, Matrix3, Matrix4, Vector3};
 
 use crate::arm::data::ArmData;
 use crate::arm::kinematics::update_frames;
@@ -170,7 +170,7 @@ impl std::fmt::Display for Failure {
             ),
             Failure::JointLimit { joint, value, lower, upper } => write!(
                 f,
-                "joint {joint} = {value:.6} rad is outside its limits [{lower:.6}, {upper:.6}]"
+                "q[{joint}] = {value:.6} rad is outside its limits [{lower:.6}, {upper:.6}]"
             ),
         }
     }
@@ -366,6 +366,32 @@ impl Puma560Ik {
         t: &Matrix4<f64>,
         options: &IkOptions,
     ) -> Result<[IkSolution; 8]> {
+        self.solve_branches(model, data, t, None, options)
+    }
+
+    /// The branch `config` for the world pose `t` (the other seven are not computed).
+    pub fn solve(
+        &self,
+        model: &ArmModel,
+        data: &mut ArmData,
+        t: &Matrix4<f64>,
+        config: Config,
+        options: &IkOptions,
+    ) -> Result<IkSolution> {
+        Ok(self.solve_branches(model, data, t, Some(config), options)?[config.index()])
+    }
+
+    /// The task graph θ₁ → (θ₂, θ₃) → (θ₄, θ₅, θ₆) over every branch, or only `only`'s. Angles are
+    /// carried as unit complex numbers e^{iθ} so each is composed by products, and only the
+    /// angles returned go through atan2.
+    fn solve_branches(
+        &self,
+        model: &ArmModel,
+        data: &mut ArmData,
+        t: &Matrix4<f64>,
+        only: Option<Config>,
+        options: &IkOptions,
+    ) -> Result<[IkSolution; 8]> {
         check_transform("T", t, ROTATION_TOLERANCE)?;
         let target = pose_from_matrix(t);
         let dims = &self.dims;
@@ -380,62 +406,86 @@ impl Puma560Ik {
         for (k, c) in Config::ALL.iter().enumerate() {
             out[k].config = *c;
         }
+        let wanted = |right: bool, up: Option<bool>| {
+            only.is_none_or(|c| c.right == right && up.is_none_or(|u| c.up == u))
+        };
         let radius = (p.x * p.x + p.y * p.y).sqrt();
+        let e_phi = unit(p.x, p.y);
         let phi = p.y.atan2(p.x);
+        let e_beta = Complex::new(dims.a3 / dims.l3, dims.d4 / dims.l3);
         for right in [false, true] {
+            if !wanted(right, None) {
+                continue;
+            }
             let arm = |c: &Config| c.right == right;
-            // θ₁ from pₓ sinθ₁ − p_y cosθ₁ = d₃.
+            // θ₁ from pₓ sinθ₁ − p_y cosθ₁ = d₃: θ₁ = φ + s (right) or φ + π − s (left).
             let ratio = dims.d3 / radius;
-            let theta1 = if radius < 1e-12 && dims.d3.abs() < 1e-12 {
+            let (theta1, e1) = if radius < 1e-12 && dims.d3.abs() < 1e-12 {
                 // Wrist on the joint-1 axis: θ₁ is free; keep it at zero.
                 if right {
-                    0.0
+                    (0.0, Complex::new(1.0, 0.0))
                 } else {
-                    PI
+                    (PI, Complex::new(-1.0, 0.0))
                 }
             } else if ratio.abs() > 1.0 + REACH_SLACK {
-                let failure = Failure::InsideShoulderOffset {
-                    radius,
-                    offset: dims.d3.abs(),
-                };
-                mark(&mut out, arm, failure);
+                mark(
+                    &mut out,
+                    arm,
+                    Failure::InsideShoulderOffset {
+                        radius,
+                        offset: dims.d3.abs(),
+                    },
+                );
                 continue;
             } else {
-                let s = ratio.clamp(-1.0, 1.0).asin();
+                let ratio = ratio.clamp(-1.0, 1.0);
+                let (s, e_s) = (
+                    ratio.asin(),
+                    Complex::new((1.0 - ratio * ratio).sqrt(), ratio),
+                );
                 if right {
-                    phi + s
+                    (phi + s, e_phi * e_s)
                 } else {
-                    phi + PI - s
+                    (phi + PI - s, -e_phi * e_s.conj())
                 }
             };
-            let (s1, c1) = theta1.sin_cos();
+            let (c1, s1) = (e1.re, e1.im);
             let r = c1 * p.x + s1 * p.y;
             let h = p.z;
-            let reach = (r * r + h * h).sqrt();
+            let reach2 = r * r + h * h;
             let cos_gamma =
-                (reach * reach - dims.a2 * dims.a2 - dims.l3 * dims.l3) / (2.0 * dims.a2 * dims.l3);
+                (reach2 - dims.a2 * dims.a2 - dims.l3 * dims.l3) / (2.0 * dims.a2 * dims.l3);
             if cos_gamma.abs() > 1.0 + REACH_SLACK {
                 let (min, max) = ((dims.a2 - dims.l3).abs(), dims.a2 + dims.l3);
                 mark(
                     &mut out,
                     arm,
                     Failure::OutOfReach {
-                        distance: reach,
+                        distance: reach2.sqrt(),
                         min,
                         max,
                     },
                 );
                 continue;
             }
-            let gamma_mag = cos_gamma.clamp(-1.0, 1.0).acos();
-            let shoulder = h.atan2(r);
+            let cos_gamma = cos_gamma.clamp(-1.0, 1.0);
+            let (gamma_mag, sin_gamma_mag) =
+                (cos_gamma.acos(), (1.0 - cos_gamma * cos_gamma).sqrt());
+            let e_shoulder = unit(r, h);
             for up in [true, false] {
+                if !wanted(right, Some(up)) {
+                    continue;
+                }
                 // Elbow up: sin(θ₃ + β) < 0 for a right arm, > 0 for a left arm.
-                let gamma = if up == right { -gamma_mag } else { gamma_mag };
-                let (sg, cg) = gamma.sin_cos();
-                let theta3 = gamma - dims.beta;
-                let theta2 = shoulder - (dims.l3 * sg).atan2(dims.a2 + dims.l3 * cg);
-                let (s23, c23) = (theta2 + theta3).sin_cos();
+                let sign = if up == right { -1.0 } else { 1.0 };
+                let e_gamma = Complex::new(cos_gamma, sign * sin_gamma_mag);
+                let theta3 = sign * gamma_mag - dims.beta;
+                // θ₂ = ∠(r, h) − ∠(a₂ + l₃e^{iγ}): the wrist direction less the forearm's lead.
+                let e2 =
+                    e_shoulder * unit(dims.a2 + dims.l3 * e_gamma.re, dims.l3 * e_gamma.im).conj();
+                let theta2 = e2.im.atan2(e2.re);
+                let e23 = e2 * e_gamma * e_beta.conj();
+                let (c23, s23) = (e23.re, e23.im);
                 // R₀³ = Rz(θ₁)·Rx(90°)·Rz(θ₂ + θ₃)·Rx(−90°), written out.
                 let r03 = Matrix3::new(
                     c1 * c23,
@@ -452,6 +502,9 @@ impl Puma560Ik {
                 let (wrist, singular) = wrist_angles(&m, options.theta4_ref + dims.offsets[3]);
                 for (flip, [t4, t5, t6]) in [(false, wrist), (true, flipped(wrist))] {
                     let config = Config { right, up, flip };
+                    if only.is_some_and(|c| c != config) {
+                        continue;
+                    }
                     let theta = [theta1, theta2, theta3, t4, t5, t6];
                     out[config.index()] =
                         self.finish(model, data, &target, theta, config, singular, options);
@@ -459,18 +512,6 @@ impl Puma560Ik {
             }
         }
         Ok(out)
-    }
-
-    /// The branch `config` for the world pose `t`.
-    pub fn solve(
-        &self,
-        model: &ArmModel,
-        data: &mut ArmData,
-        t: &Matrix4<f64>,
-        config: Config,
-        options: &IkOptions,
-    ) -> Result<IkSolution> {
-        Ok(self.solve_all(model, data, t, options)?[config.index()])
     }
 
     /// Joint values from DH angles: offsets removed, wrapped, limits applied, residuals computed.
@@ -522,6 +563,116 @@ impl Puma560Ik {
             wrist_singular,
             failure,
         }
+    }
+}
+
+/// Output buffers of a batch solve, one entry per pose and branch (row-major, branches inner).
+pub struct IkBatch<'a> {
+    /// Joint values, 6 per branch.
+    pub q: &'a mut [f64],
+    pub success: &'a mut [bool],
+    pub position_error: &'a mut [f64],
+    pub rotation_error: &'a mut [f64],
+    pub wrist_singular: &'a mut [bool],
+    /// [`Failure::code`], 0 on success.
+    pub failure: &'a mut [u8],
+}
+
+impl Puma560Ik {
+    /// Solve N poses (`poses`: N row-major 4×4 transforms) for every branch (`config` = `None`, 8
+    /// results per pose) or one, in parallel over all cores above the batch threshold. The results
+    /// are bit-for-bit those of [`Puma560Ik::solve_all`] pose by pose.
+    pub fn solve_batch(
+        &self,
+        model: &ArmModel,
+        poses: &[f64],
+        config: Option<Config>,
+        options: &IkOptions,
+        out: IkBatch<'_>,
+    ) -> Result<()> {
+        use rayon::prelude::*;
+        let n = poses.len() / 16;
+        let k = if config.is_some() { 1 } else { 8 };
+        let sizes = [
+            out.q.len() / 6,
+            out.success.len(),
+            out.position_error.len(),
+            out.rotation_error.len(),
+            out.wrist_singular.len(),
+            out.failure.len(),
+        ];
+        if poses.len() != 16 * n || out.q.len() != 6 * n * k || sizes.iter().any(|&s| s != n * k) {
+            return Err(Error::Shape {
+                arg: "out",
+                expected: format!("buffers for {n} poses × {k} branches"),
+                got: format!("{sizes:?}"),
+            });
+        }
+        let solve_one = |data: &mut ArmData,
+                         (row, (t, q, ok, pe, re, ws, fc)): (
+            usize,
+            (
+                &[f64],
+                &mut [f64],
+                &mut [bool],
+                &mut [f64],
+                &mut [f64],
+                &mut [bool],
+                &mut [u8],
+            ),
+        )|
+         -> Result<()> {
+            let t = Matrix4::from_row_slice(t);
+            let all = self
+                .solve_all(model, data, &t, options)
+                .map_err(|e| Error::Row {
+                    row,
+                    source: Box::new(e),
+                })?;
+            let chosen = match config {
+                Some(c) => std::slice::from_ref(&all[c.index()]),
+                None => &all[..],
+            };
+            for (j, s) in chosen.iter().enumerate() {
+                q[6 * j..6 * j + 6].copy_from_slice(&s.q);
+                ok[j] = s.success;
+                pe[j] = s.position_error;
+                re[j] = s.rotation_error;
+                ws[j] = s.wrist_singular;
+                fc[j] = s.failure.map_or(0, |f| f.code());
+            }
+            Ok(())
+        };
+        let chunks = (
+            poses.par_chunks(16),
+            out.q.par_chunks_mut(6 * k),
+            out.success.par_chunks_mut(k),
+            out.position_error.par_chunks_mut(k),
+            out.rotation_error.par_chunks_mut(k),
+            out.wrist_singular.par_chunks_mut(k),
+            out.failure.par_chunks_mut(k),
+        );
+        // Below the threshold rayon keeps the whole batch in one job on one thread.
+        let first_error = chunks
+            .into_par_iter()
+            .with_min_len(crate::batch::PARALLEL_THRESHOLD)
+            .enumerate()
+            .map_init(
+                || ArmData::new(model),
+                |data, item| solve_one(data, item).err(),
+            )
+            .find_map_first(|e| e);
+        first_error.map_or(Ok(()), Err)
+    }
+}
+
+/// e^{i∠(re, im)}: the unit complex number in the direction (re, im); 1 for the zero vector.
+fn unit(re: f64, im: f64) -> Complex<f64> {
+    let n = (re * re + im * im).sqrt();
+    if n > 0.0 {
+        Complex::new(re / n, im / n)
+    } else {
+        Complex::new(1.0, 0.0)
     }
 }
 

@@ -1,0 +1,954 @@
+//! `ricon.Link`, `ricon.ArmModel` and `ricon.IKSolution`: serial arms from Python.
+
+use std::sync::Mutex;
+
+use nalgebra::{Dyn, Matrix3, Matrix4, Matrix6xX, OMatrix, Vector3, Vector6, U6};
+use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::PyAttributeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use ricon::arm::ik::{Config, IkBatch, IkOptions, IkSolution, Puma560Ik};
+use ricon::arm::{
+    self, Actuator, ArmData, ArmModel, Frame, Geometry, Inertial, JointKind, Link, SrGains,
+};
+
+use crate::convert::{batch_of, input, map_items, output};
+use crate::errors::{raise, IntoPy};
+use crate::transforms::{get4, put4};
+
+fn small_vector(obj: &Bound<'_, PyAny>, name: &str, len: usize) -> PyResult<Vec<f64>> {
+    let a = input(obj, name)?;
+    let v = a.as_slice()?.to_vec();
+    if v.len() != len || a.ndim() != 1 {
+        return Err(raise(
+            "ShapeError",
+            format!("{name}: expected shape ({len},), got {:?}", a.shape()),
+        ));
+    }
+    ricon::error::check_finite("value", &v).map_err(|_| {
+        raise(
+            "NonFiniteError",
+            format!("{name}: expected finite numbers, got {v:?}"),
+        )
+    })?;
+    Ok(v)
+}
+
+fn matrix4(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Matrix4<f64>> {
+    let a = input(obj, name)?;
+    if a.shape() != [4, 4] {
+        return Err(raise(
+            "ShapeError",
+            format!("{name}: expected shape (4, 4), got {:?}", a.shape()),
+        ));
+    }
+    Ok(get4(a.as_slice()?))
+}
+
+fn array4<'py>(py: Python<'py>, m: &Matrix4<f64>) -> Bound<'py, PyArrayDyn<f64>> {
+    let a = PyArrayDyn::<f64>::zeros(py, &[4usize, 4][..], false);
+    put4(
+        m,
+        a.readwrite()
+            .as_slice_mut()
+            .expect("new arrays are contiguous"),
+    );
+    a
+}
+
+/// Inertia from a (3, 3) tensor, (3,) diagonal or (6,) [Ixx, Iyy, Izz, Ixy, Iyz, Ixz].
+fn inertia_tensor(obj: &Bound<'_, PyAny>) -> PyResult<Matrix3<f64>> {
+    let a = input(obj, "inertia")?;
+    let v = a.as_slice()?;
+    let m = match a.shape() {
+        [3, 3] => Matrix3::from_row_slice(v),
+        [3] => Matrix3::from_diagonal(&Vector3::new(v[0], v[1], v[2])),
+        [6] => Matrix3::new(v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2]),
+        other => {
+            return Err(raise(
+                "ShapeError",
+                format!("inertia: expected (3, 3), (3,) or (6,) [Ixx, Iyy, Izz, Ixy, Iyz, Ixz], got {other:?}"),
+            ))
+        }
+    };
+    if (m - m.transpose()).amax() > 1e-12 || m.iter().any(|x| !x.is_finite()) {
+        return Err(raise(
+            "ModelError",
+            format!("inertia: expected a finite symmetric tensor, got {m}"),
+        ));
+    }
+    Ok(m)
+}
+
+/// One link of a serial arm: its geometry (standard DH, modified DH, or a placement), joint,
+/// limits, inertial parameters and actuator.
+#[pyclass(name = "Link", module = "ricon", frozen)]
+#[derive(Clone)]
+pub struct PyLink {
+    pub link: Link,
+}
+
+#[pymethods]
+impl PyLink {
+    #[new]
+    #[pyo3(signature = (kind="revolute", *, convention="dh", a=0.0, alpha=0.0, d=0.0, theta=0.0, origin=None, axis=None, offset=0.0, limits=None, name="", mass=0.0, com=None, inertia=None, motor_inertia=0.0, gear_ratio=1.0, viscous=0.0, coulomb=(0.0, 0.0)))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        kind: &str,
+        convention: &str,
+        a: f64,
+        alpha: f64,
+        d: f64,
+        theta: f64,
+        origin: Option<&Bound<'_, PyAny>>,
+        axis: Option<&Bound<'_, PyAny>>,
+        offset: f64,
+        limits: Option<(f64, f64)>,
+        name: &str,
+        mass: f64,
+        com: Option<&Bound<'_, PyAny>>,
+        inertia: Option<&Bound<'_, PyAny>>,
+        motor_inertia: f64,
+        gear_ratio: f64,
+        viscous: f64,
+        coulomb: (f64, f64),
+    ) -> PyResult<Self> {
+        let kind = match kind {
+            "revolute" | "R" => JointKind::Revolute,
+            "prismatic" | "P" => JointKind::Prismatic,
+            other => {
+                return Err(raise(
+                    "ArgumentError",
+                    format!("kind: expected \"revolute\" or \"prismatic\", got {other:?}"),
+                ))
+            }
+        };
+        let link = match convention {
+            "dh" => Link::standard_dh(kind, a, alpha, d, theta),
+            "mdh" => Link::modified_dh(kind, a, alpha, d, theta),
+            "placement" => {
+                let origin = match origin {
+                    Some(o) => matrix4(o, "origin")?,
+                    None => Matrix4::identity(),
+                };
+                let axis = match axis {
+                    Some(k) => small_vector(k, "axis", 3)?,
+                    None => vec![0.0, 0.0, 1.0],
+                };
+                Link::placement(kind, origin, Vector3::from_column_slice(&axis))
+            }
+            other => {
+                return Err(raise(
+                    "ArgumentError",
+                    format!("convention: expected \"dh\", \"mdh\" or \"placement\", got {other:?}"),
+                ))
+            }
+        };
+        if convention != "placement" && (origin.is_some() || axis.is_some()) {
+            return Err(raise(
+                "ArgumentError",
+                format!("origin and axis belong to convention=\"placement\", not {convention:?}"),
+            ));
+        }
+        let (lower, upper) = limits.unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
+        let com = match com {
+            Some(c) => Vector3::from_column_slice(&small_vector(c, "com", 3)?),
+            None => Vector3::zeros(),
+        };
+        let inertia = match inertia {
+            Some(i) => inertia_tensor(i)?,
+            None => Matrix3::zeros(),
+        };
+        let link = link
+            .with_name(name)
+            .with_offset(offset)
+            .with_limits(lower, upper)
+            .with_inertial(Inertial { mass, com, inertia })
+            .with_actuator(Actuator {
+                motor_inertia,
+                gear_ratio,
+                viscous,
+                coulomb_positive: coulomb.0,
+                coulomb_negative: coulomb.1,
+            });
+        // Validate now, so a bad link is reported where it is made.
+        ArmModel::new("link", vec![link.clone()]).py_err()?;
+        Ok(PyLink { link })
+    }
+
+    #[getter]
+    fn kind(&self) -> &'static str {
+        match self.link.kind {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+        }
+    }
+
+    #[getter]
+    fn convention(&self) -> &'static str {
+        match self.link.geometry {
+            Geometry::StandardDh { .. } => "dh",
+            Geometry::ModifiedDh { .. } => "mdh",
+            Geometry::Placement { .. } => "placement",
+        }
+    }
+
+    /// DH parameters (a, alpha, d, theta); None for a placement.
+    #[getter]
+    fn dh(&self) -> Option<(f64, f64, f64, f64)> {
+        match self.link.geometry {
+            Geometry::StandardDh { a, alpha, d, theta }
+            | Geometry::ModifiedDh { a, alpha, d, theta } => Some((a, alpha, d, theta)),
+            Geometry::Placement { .. } => None,
+        }
+    }
+
+    #[getter]
+    fn name(&self) -> &str {
+        &self.link.name
+    }
+
+    #[getter]
+    fn offset(&self) -> f64 {
+        self.link.offset
+    }
+
+    #[getter]
+    fn limits(&self) -> (f64, f64) {
+        self.link.limits
+    }
+
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.link.inertial.mass
+    }
+
+    #[getter]
+    fn com<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.link.inertial.com.as_slice())
+    }
+
+    #[getter]
+    fn inertia<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let m = self.link.inertial.inertia.transpose();
+        PyArray1::from_slice(py, m.as_slice())
+            .reshape([3, 3])
+            .expect("9 values")
+    }
+
+    /// Actuator parameters: motor_inertia, gear_ratio, viscous, coulomb (positive, negative).
+    #[getter]
+    fn actuator<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let a = &self.link.actuator;
+        let d = PyDict::new(py);
+        d.set_item("motor_inertia", a.motor_inertia)?;
+        d.set_item("gear_ratio", a.gear_ratio)?;
+        d.set_item("viscous", a.viscous)?;
+        d.set_item("coulomb", (a.coulomb_positive, a.coulomb_negative))?;
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        match self.dh() {
+            Some((a, alpha, d, theta)) => format!(
+                "Link({:?}, convention={:?}, a={a}, alpha={alpha}, d={d}, theta={theta}, offset={})",
+                self.kind(),
+                self.convention(),
+                self.link.offset
+            ),
+            None => format!("Link({:?}, convention=\"placement\", offset={})", self.kind(), self.link.offset),
+        }
+    }
+}
+
+/// A serial arm. Immutable except for its base and tool transforms.
+#[pyclass(name = "ArmModel", module = "ricon")]
+pub struct PyArmModel {
+    model: ArmModel,
+    data: Mutex<ArmData>,
+    ik: Option<Puma560Ik>,
+}
+
+impl PyArmModel {
+    pub fn from_model(model: ArmModel) -> Self {
+        let data = Mutex::new(ArmData::new(&model));
+        let ik = Puma560Ik::new(&model).ok();
+        PyArmModel { model, data, ik }
+    }
+
+    fn dof_item(&self) -> [usize; 1] {
+        [self.model.dof()]
+    }
+
+    fn closed_form(&self) -> PyResult<&Puma560Ik> {
+        self.ik
+            .as_ref()
+            .ok_or_else(|| match Puma560Ik::new(&self.model) {
+                Err(e) => crate::errors::to_py(e),
+                Ok(_) => unreachable!("the solver is built whenever the model fits"),
+            })
+    }
+
+    fn ik_options(theta4_ref: f64, respect_limits: bool, residuals: bool) -> PyResult<IkOptions> {
+        if !theta4_ref.is_finite() {
+            return Err(raise(
+                "NonFiniteError",
+                format!("theta4_ref: is {theta4_ref}; expected a finite number"),
+            ));
+        }
+        Ok(IkOptions {
+            theta4_ref,
+            respect_limits,
+            residuals,
+        })
+    }
+}
+
+fn parse_frame(frame: &str) -> PyResult<Frame> {
+    match frame {
+        "base" | "world" => Ok(Frame::Base),
+        "tool" => Ok(Frame::Tool),
+        other => Err(raise(
+            "ArgumentError",
+            format!("frame: expected \"base\" or \"tool\", got {other:?}"),
+        )),
+    }
+}
+
+fn copy_jacobian(j: &Matrix6xX<f64>, out: &mut [f64]) {
+    let n = j.ncols();
+    for r in 0..6 {
+        for c in 0..n {
+            out[r * n + c] = j[(r, c)];
+        }
+    }
+}
+
+fn solution<'py>(py: Python<'py>, s: &IkSolution) -> PyResult<Bound<'py, PyIkSolution>> {
+    Bound::new(
+        py,
+        PyIkSolution {
+            q: PyArray1::from_slice(py, &s.q).into_any().unbind(),
+            success: s.success.into_pyobject(py)?.to_owned().into_any().unbind(),
+            position_error: s.position_error.into_pyobject(py)?.into_any().unbind(),
+            rotation_error: s.rotation_error.into_pyobject(py)?.into_any().unbind(),
+            wrist_singular: s
+                .wrist_singular
+                .into_pyobject(py)?
+                .to_owned()
+                .into_any()
+                .unbind(),
+            config: s.config.label().into_pyobject(py)?.into_any().unbind(),
+            reason: s
+                .failure
+                .map(|f| f.to_string())
+                .into_pyobject(py)?
+                .into_any()
+                .unbind(),
+            failure_code: s
+                .failure
+                .map_or(0u8, |f| f.code())
+                .into_pyobject(py)?
+                .into_any()
+                .unbind(),
+        },
+    )
+}
+
+#[pymethods]
+impl PyArmModel {
+    #[new]
+    #[pyo3(signature = (links, name="arm", base=None, tool=None, gravity=None))]
+    fn new(
+        links: Vec<PyLink>,
+        name: &str,
+        base: Option<&Bound<'_, PyAny>>,
+        tool: Option<&Bound<'_, PyAny>>,
+        gravity: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let mut model =
+            ArmModel::new(name, links.into_iter().map(|l| l.link).collect()).py_err()?;
+        if let Some(b) = base {
+            model.set_base(&matrix4(b, "base")?).py_err()?;
+        }
+        if let Some(t) = tool {
+            model.set_tool(&matrix4(t, "tool")?).py_err()?;
+        }
+        if let Some(g) = gravity {
+            model.gravity = Vector3::from_column_slice(&small_vector(g, "gravity", 3)?);
+        }
+        Ok(Self::from_model(model))
+    }
+
+    /// Number of joints.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    #[getter]
+    fn name(&self) -> &str {
+        &self.model.name
+    }
+
+    #[getter]
+    fn links(&self) -> Vec<PyLink> {
+        self.model
+            .links()
+            .iter()
+            .map(|l| PyLink { link: l.clone() })
+            .collect()
+    }
+
+    /// Pose of frame 0 in the world (4, 4).
+    #[getter]
+    fn get_base<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        array4(py, &self.model.base())
+    }
+
+    #[setter]
+    fn set_base(&mut self, base: &Bound<'_, PyAny>) -> PyResult<()> {
+        let mut model = self.model.clone();
+        model.set_base(&matrix4(base, "base")?).py_err()?;
+        *self = Self::from_model(model);
+        Ok(())
+    }
+
+    /// Pose of the tool in the last link frame (4, 4).
+    #[getter]
+    fn get_tool<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        array4(py, &self.model.tool())
+    }
+
+    #[setter]
+    fn set_tool(&mut self, tool: &Bound<'_, PyAny>) -> PyResult<()> {
+        let mut model = self.model.clone();
+        model.set_tool(&matrix4(tool, "tool")?).py_err()?;
+        *self = Self::from_model(model);
+        Ok(())
+    }
+
+    /// Gravity in the world frame (m/s²).
+    #[getter]
+    fn gravity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.model.gravity.as_slice())
+    }
+
+    /// Lower and upper joint limits, shape (n, 2).
+    #[getter]
+    fn limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let flat: Vec<f64> = self
+            .model
+            .links()
+            .iter()
+            .flat_map(|l| [l.limits.0, l.limits.1])
+            .collect();
+        PyArray1::from_vec(py, flat)
+            .reshape([self.model.dof(), 2])
+            .expect("2n values")
+    }
+
+    /// Named configurations, name → joint values.
+    #[getter]
+    fn configurations<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for (name, q) in self.model.configurations() {
+            d.set_item(name, PyArray1::from_slice(py, q))?;
+        }
+        Ok(d)
+    }
+
+    /// Named configurations are also attributes: `puma.qn`.
+    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.model
+            .configurations()
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, q)| PyArray1::from_slice(py, q))
+            .ok_or_else(|| {
+                PyAttributeError::new_err(format!("'ArmModel' object has no attribute {name:?}"))
+            })
+    }
+
+    /// True when the closed-form (PUMA-type) inverse kinematics applies to this arm.
+    #[getter]
+    fn has_closed_form_ik(&self) -> bool {
+        self.ik.is_some()
+    }
+
+    fn __str__(&self) -> String {
+        self.model.to_string()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("ArmModel({:?}, dof={})", self.model.name, self.model.dof())
+    }
+
+    fn _repr_html_(&self) -> String {
+        let text = self
+            .model
+            .to_string()
+            .replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;");
+        format!("<pre>{text}</pre>")
+    }
+
+    /// Raise JointLimitError if any joint of q (n,) is outside its limits.
+    fn check_limits(&self, q: &Bound<'_, PyAny>) -> PyResult<()> {
+        let q = small_vector(q, "q", self.model.dof())?;
+        self.model.check_limits("q", &q).py_err()
+    }
+
+    /// Tool pose (4, 4) for q (n,), or (N, 4, 4) for q (N, n).
+    #[pyo3(signature = (q, out=None))]
+    fn forward_kinematics<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let model = &self.model;
+        let mut guard = self.data.lock().expect("workspace lock");
+        map_items(
+            py,
+            q,
+            "q",
+            &self.dof_item(),
+            &[4, 4],
+            out,
+            Some(&mut *guard),
+            || ArmData::new(model),
+            |data, q, t| {
+                put4(&arm::forward_kinematics(model, data, q)?, t);
+                Ok(())
+            },
+        )
+    }
+
+    /// World poses of frames 0..n and the tool: (n + 2, 4, 4), or (N, n + 2, 4, 4).
+    fn link_frames<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let model = &self.model;
+        let k = model.dof() + 2;
+        let init = || (ArmData::new(model), vec![Matrix4::zeros(); k]);
+        map_items(
+            py,
+            q,
+            "q",
+            &self.dof_item(),
+            &[k, 4, 4],
+            None,
+            None,
+            init,
+            |(data, frames), q, t| {
+                arm::link_frames(model, data, q, frames)?;
+                for (f, o) in frames.iter().zip(t.chunks_mut(16)) {
+                    put4(f, o);
+                }
+                Ok(())
+            },
+        )
+    }
+
+    /// Jacobian (6, n) mapping q̇ to [v; ω] of the tool, in the "base" (world) or "tool" frame;
+    /// method "geometric" or "paul" (differential transforms). (N, 6, n) for q (N, n).
+    #[pyo3(signature = (q, frame="base", method="geometric", out=None))]
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+        method: &str,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let frame = parse_frame(frame)?;
+        let paul = match method {
+            "geometric" => false,
+            "paul" => true,
+            other => {
+                return Err(raise(
+                    "ArgumentError",
+                    format!("method: expected \"geometric\" or \"paul\", got {other:?}"),
+                ))
+            }
+        };
+        let model = &self.model;
+        let n = model.dof();
+        let mut guard = self.data.lock().expect("workspace lock");
+        map_items(
+            py,
+            q,
+            "q",
+            &[n],
+            &[6, n],
+            out,
+            Some(&mut *guard),
+            || ArmData::new(model),
+            |data, q, y| {
+                let j = if paul {
+                    arm::jacobian_paul(model, data, q, frame)?
+                } else {
+                    arm::jacobian(model, data, q, frame)?
+                };
+                copy_jacobian(j, y);
+                Ok(())
+            },
+        )
+    }
+
+    /// J̇(q, q̇)·q̇ (6,) in the world frame: the tool acceleration [a; α] at q̈ = 0. (N, 6) for
+    /// stacks of q and qd.
+    fn jacobian_dot<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let model = &self.model;
+        let n = model.dof();
+        let (qa, qda) = (input(q, "q")?, input(qd, "qd")?);
+        let batch = batch_of("q", qa.shape(), &[n])?;
+        if qa.shape() != qda.shape() {
+            return Err(raise(
+                "ShapeError",
+                format!(
+                    "qd: expected the shape of q, {:?}, got {:?}",
+                    qa.shape(),
+                    qda.shape()
+                ),
+            ));
+        }
+        // Rows of [q, q̇] side by side, so one batch call carries both.
+        let (qs, qds) = (qa.as_slice()?, qda.as_slice()?);
+        let both: Vec<f64> = qs
+            .chunks(n)
+            .zip(qds.chunks(n))
+            .flat_map(|(a, b)| a.iter().chain(b).copied())
+            .collect();
+        let both = match batch {
+            None => PyArray1::from_vec(py, both).into_any(),
+            Some(rows) => PyArray1::from_vec(py, both)
+                .reshape([rows, 2 * n])?
+                .into_any(),
+        };
+        let mut guard = self.data.lock().expect("workspace lock");
+        map_items(
+            py,
+            &both,
+            "q",
+            &[2 * n],
+            &[6],
+            None,
+            Some(&mut *guard),
+            || ArmData::new(model),
+            |data, x, y| {
+                y.copy_from_slice(
+                    arm::jacobian_dot_qdot(model, data, &x[..n], &x[n..])?.as_slice(),
+                );
+                Ok(())
+            },
+        )
+    }
+
+    /// Manipulability: "yoshikawa" √det(JJᵀ), "inverse_condition" σmin/σmax, or "min_singular";
+    /// a float for q (n,), (N,) for q (N, n).
+    #[pyo3(signature = (q, measure="yoshikawa"))]
+    fn manipulability<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        measure: &str,
+    ) -> PyResult<Py<PyAny>> {
+        let pick: fn(&arm::Manipulability) -> f64 = match measure {
+            "yoshikawa" => |m| m.yoshikawa,
+            "inverse_condition" => |m| m.inverse_condition,
+            "min_singular" => |m| m.min_singular,
+            other => {
+                return Err(raise("ArgumentError", format!("measure: expected \"yoshikawa\", \"inverse_condition\" or \"min_singular\", got {other:?}")))
+            }
+        };
+        let model = &self.model;
+        let mut guard = self.data.lock().expect("workspace lock");
+        let y = map_items(
+            py,
+            q,
+            "q",
+            &self.dof_item(),
+            &[],
+            None,
+            Some(&mut *guard),
+            || ArmData::new(model),
+            |data, q, y| {
+                y[0] = pick(&arm::manipulability(arm::jacobian(
+                    model,
+                    data,
+                    q,
+                    Frame::Base,
+                )?));
+                Ok(())
+            },
+        )?;
+        Ok(if y.ndim() == 0 {
+            y.readonly().as_slice()?[0]
+                .into_pyobject(py)?
+                .into_any()
+                .unbind()
+        } else {
+            y.into_any().unbind()
+        })
+    }
+
+    /// One resolved-rate step towards the world-frame tool twist xdot = [v; ω] (6,) over dt:
+    /// returns (q_next, qd, k). With k0 and w0 the singularity-robust inverse of Nakamura &
+    /// Hanafusa is used (k the damping applied); without them the plain inverse, which raises
+    /// SingularError at a singularity.
+    #[pyo3(signature = (q, xdot, dt, k0=None, w0=None))]
+    #[allow(clippy::type_complexity)]
+    fn resolved_rate_step<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        xdot: &Bound<'py, PyAny>,
+        dt: f64,
+        k0: Option<f64>,
+        w0: Option<f64>,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>, f64)> {
+        let n = self.model.dof();
+        let q = small_vector(q, "q", n)?;
+        let xdot = Vector6::from_column_slice(&small_vector(xdot, "xdot", 6)?);
+        let gains =
+            match (k0, w0) {
+                (Some(k0), Some(w0)) => Some(SrGains { k0, w0 }),
+                (None, None) => None,
+                _ => return Err(raise(
+                    "ArgumentError",
+                    "k0 and w0: give both (singularity-robust inverse) or neither (plain inverse)"
+                        .into(),
+                )),
+            };
+        let (mut qd, mut next) = (vec![0.0; n], vec![0.0; n]);
+        let mut data = self.data.lock().expect("workspace lock");
+        let k = arm::resolved_rate_step(
+            &self.model,
+            &mut data,
+            &q,
+            &xdot,
+            dt,
+            gains.as_ref(),
+            &mut qd,
+            &mut next,
+        )
+        .py_err()?;
+        Ok((PyArray1::from_vec(py, next), PyArray1::from_vec(py, qd), k))
+    }
+
+    /// Closed-form inverse kinematics, one branch: config is three letters l|r (arm), u|d
+    /// (elbow), n|f (wrist). T (4, 4) gives an IKSolution; T (N, 4, 4) gives one whose fields
+    /// are arrays, solved in parallel.
+    #[pyo3(signature = (t, config="lun", *, theta4_ref=0.0, respect_limits=false, residuals=true))]
+    fn inverse_kinematics<'py>(
+        &self,
+        py: Python<'py>,
+        t: &Bound<'py, PyAny>,
+        config: &str,
+        theta4_ref: f64,
+        respect_limits: bool,
+        residuals: bool,
+    ) -> PyResult<Bound<'py, PyIkSolution>> {
+        let config = Config::parse(config).py_err()?;
+        let options = Self::ik_options(theta4_ref, respect_limits, residuals)?;
+        self.solve(py, t, Some(config), &options)?
+            .cast_into::<PyIkSolution>()
+            .map_err(Into::into)
+    }
+
+    /// All eight closed-form branches, labelled: a list of IKSolution for T (4, 4); one
+    /// IKSolution with arrays of shape (N, 8, …) for T (N, 4, 4), `config` listing the eight
+    /// labels in order.
+    #[pyo3(signature = (t, *, theta4_ref=0.0, respect_limits=false, residuals=true))]
+    fn inverse_kinematics_all<'py>(
+        &self,
+        py: Python<'py>,
+        t: &Bound<'py, PyAny>,
+        theta4_ref: f64,
+        respect_limits: bool,
+        residuals: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let options = Self::ik_options(theta4_ref, respect_limits, residuals)?;
+        self.solve(py, t, None, &options)
+    }
+}
+
+impl PyArmModel {
+    fn solve<'py>(
+        &self,
+        py: Python<'py>,
+        t: &Bound<'py, PyAny>,
+        config: Option<Config>,
+        options: &IkOptions,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let ik = self.closed_form()?;
+        let ta = input(t, "T")?;
+        let Some(n) = batch_of("T", ta.shape(), &[4, 4])? else {
+            let pose = get4(ta.as_slice()?);
+            let mut data = self.data.lock().expect("workspace lock");
+            let all = ik
+                .solve_all(&self.model, &mut data, &pose, options)
+                .py_err()?;
+            return match config {
+                Some(c) => Ok(solution(py, &all[c.index()])?.into_any()),
+                None => Ok(PyList::new(
+                    py,
+                    all.iter()
+                        .map(|s| solution(py, s))
+                        .collect::<PyResult<Vec<_>>>()?,
+                )?
+                .into_any()),
+            };
+        };
+        let k = if config.is_some() { 1 } else { 8 };
+        let (mut q, mut success, mut pe, mut re, mut ws, mut fc) = (
+            vec![0.0; 6 * n * k],
+            vec![false; n * k],
+            vec![0.0; n * k],
+            vec![0.0; n * k],
+            vec![false; n * k],
+            vec![0u8; n * k],
+        );
+        let poses = ta.as_slice()?;
+        py.detach(|| {
+            let out = IkBatch {
+                q: &mut q,
+                success: &mut success,
+                position_error: &mut pe,
+                rotation_error: &mut re,
+                wrist_singular: &mut ws,
+                failure: &mut fc,
+            };
+            ik.solve_batch(&self.model, poses, config, options, out)
+        })
+        .py_err()?;
+        let dims: Vec<usize> = if k == 1 { vec![n] } else { vec![n, 8] };
+        let qdims: Vec<usize> = dims.iter().copied().chain([6]).collect();
+        let labels: Py<PyAny> = match config {
+            Some(c) => c.label().into_pyobject(py)?.into_any().unbind(),
+            None => PyList::new(py, Config::ALL.iter().map(|c| c.label()))?
+                .into_any()
+                .unbind(),
+        };
+        let sol = PyIkSolution {
+            q: PyArray1::from_vec(py, q)
+                .reshape(qdims)?
+                .into_any()
+                .unbind(),
+            success: PyArray1::from_vec(py, success)
+                .reshape(dims.clone())?
+                .into_any()
+                .unbind(),
+            position_error: PyArray1::from_vec(py, pe)
+                .reshape(dims.clone())?
+                .into_any()
+                .unbind(),
+            rotation_error: PyArray1::from_vec(py, re)
+                .reshape(dims.clone())?
+                .into_any()
+                .unbind(),
+            wrist_singular: PyArray1::from_vec(py, ws)
+                .reshape(dims.clone())?
+                .into_any()
+                .unbind(),
+            config: labels,
+            reason: py.None(),
+            failure_code: PyArray1::from_vec(py, fc)
+                .reshape(dims)?
+                .into_any()
+                .unbind(),
+        };
+        Ok(Bound::new(py, sol)?.into_any())
+    }
+}
+
+/// Result of a closed-form inverse kinematics solve.
+///
+/// q: joint values (rad); success; position_error (m) and rotation_error (rad) of FK(q) against
+/// the target (NaN when residuals=False or the branch is unreachable); wrist_singular; config:
+/// the branch label; reason: why the branch failed (None on success; None for batches, see
+/// failure_code); failure_code: 0 success, 1 inside the shoulder offset, 2 out of reach,
+/// 3 joint limit.
+#[pyclass(name = "IKSolution", module = "ricon", frozen, get_all)]
+pub struct PyIkSolution {
+    q: Py<PyAny>,
+    success: Py<PyAny>,
+    position_error: Py<PyAny>,
+    rotation_error: Py<PyAny>,
+    wrist_singular: Py<PyAny>,
+    config: Py<PyAny>,
+    reason: Py<PyAny>,
+    failure_code: Py<PyAny>,
+}
+
+#[pymethods]
+impl PyIkSolution {
+    /// Meaning of each failure_code.
+    #[classattr]
+    const REASONS: [&'static str; 4] = [
+        "success",
+        "inside shoulder offset",
+        "out of reach",
+        "joint limit",
+    ];
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let show = |o: &Py<PyAny>| -> PyResult<String> { Ok(o.bind(py).repr()?.to_string()) };
+        Ok(format!(
+            "IKSolution(config={}, success={}, q={}, position_error={}, rotation_error={}, reason={})",
+            show(&self.config)?,
+            show(&self.success)?,
+            show(&self.q)?,
+            show(&self.position_error)?,
+            show(&self.rotation_error)?,
+            show(&self.reason)?
+        ))
+    }
+}
+
+/// Singularity-robust inverse J* = Jᵀ(JJᵀ + kI)⁻¹ of a (6, n) Jacobian, with
+/// k = k0(1 − w/w0)² below the manipulability w0 (Nakamura & Hanafusa 1986). Returns (J*, k).
+#[pyfunction]
+pub fn sr_inverse<'py>(
+    py: Python<'py>,
+    jacobian: &Bound<'py, PyAny>,
+    k0: f64,
+    w0: f64,
+) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, f64)> {
+    let ja = input(jacobian, "J")?;
+    let n = match ja.shape() {
+        [6, n] if *n > 0 => *n,
+        other => {
+            return Err(raise(
+                "ShapeError",
+                format!("J: expected shape (6, n), got {other:?}"),
+            ))
+        }
+    };
+    let js = ja.as_slice()?;
+    ricon::error::check_finite("J", js).py_err()?;
+    let j = Matrix6xX::from_row_slice(js);
+    let mut inv = OMatrix::<f64, Dyn, U6>::zeros(n);
+    let (result, k) = arm::sr_inverse(&j, &SrGains { k0, w0 }, &mut inv).py_err()?;
+    let out = output(py, None, &[n, 6])?;
+    {
+        let mut w = out.readwrite();
+        let s = w.as_slice_mut()?;
+        for r in 0..n {
+            for c in 0..6 {
+                s[r * 6 + c] = result[(r, c)];
+            }
+        }
+    }
+    Ok((out, k))
+}

@@ -1,0 +1,151 @@
+//! numpy arrays in and out: dtype and layout conversion, shape checks with the argument's name,
+//! `out=` arrays, and batch dispatch with the GIL released.
+
+use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use ricon::batch::map_rows;
+use ricon::error::ShapeText;
+
+use crate::errors::{raise, IntoPy};
+
+/// `obj` as a C-contiguous float64 array, converting (copying) only when it is not one already.
+pub fn input<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
+    if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
+        if a.is_c_contiguous() {
+            return Ok(a.readonly());
+        }
+    }
+    let py = obj.py();
+    let kwargs = PyDict::new(py);
+    kwargs.set_item("dtype", "float64")?;
+    let converted = py
+        .import("numpy")?
+        .getattr("ascontiguousarray")?
+        .call((obj,), Some(&kwargs))
+        .map_err(|_| {
+            let got = obj
+                .get_type()
+                .name()
+                .map(|n| n.to_string())
+                .unwrap_or_default();
+            PyTypeError::new_err(format!("{name}: expected an array of numbers, got {got}"))
+        })?;
+    Ok(converted.cast_into::<PyArrayDyn<f64>>()?.readonly())
+}
+
+/// A scalar argument as f64, with a typed error naming it.
+pub fn scalar(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
+    let value: f64 = obj.extract().map_err(|_| {
+        let got = obj
+            .get_type()
+            .name()
+            .map(|n| n.to_string())
+            .unwrap_or_default();
+        PyTypeError::new_err(format!("{name}: expected a number, got {got}"))
+    })?;
+    if !value.is_finite() {
+        return Err(raise(
+            "NonFiniteError",
+            format!("{name}: is {value}; expected a finite number"),
+        ));
+    }
+    Ok(value)
+}
+
+fn shape_error(name: &str, item: &[usize], got: &[usize]) -> PyErr {
+    let mut batch = vec![0usize];
+    batch.extend(item);
+    let batch = ShapeText(&batch).to_string().replacen('0', "N", 1);
+    raise(
+        "ShapeError",
+        format!(
+            "{name}: expected shape {} or {batch}, got {}",
+            ShapeText(item),
+            ShapeText(got)
+        ),
+    )
+}
+
+/// The batch size of an array whose trailing dimensions must be `item`: `None` for one item,
+/// `Some(n)` for a stack of n.
+pub fn batch_of(name: &str, shape: &[usize], item: &[usize]) -> PyResult<Option<usize>> {
+    if shape == item {
+        Ok(None)
+    } else if shape.len() == item.len() + 1 && &shape[1..] == item {
+        Ok(Some(shape[0]))
+    } else {
+        Err(shape_error(name, item, shape))
+    }
+}
+
+/// The array to write results into: the caller's `out` (checked) or a new one.
+pub fn output<'py>(
+    py: Python<'py>,
+    out: Option<&Bound<'py, PyAny>>,
+    dims: &[usize],
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    match out {
+        None => Ok(PyArrayDyn::<f64>::zeros(py, dims, false)),
+        Some(o) => {
+            let arr = o
+                .cast::<PyArrayDyn<f64>>()
+                .map_err(|_| PyTypeError::new_err("out: expected a float64 numpy array"))?;
+            if arr.shape() != dims || !arr.is_c_contiguous() {
+                return Err(raise(
+                    "ShapeError",
+                    format!(
+                        "out: expected a C-contiguous array of shape {}, got {}",
+                        ShapeText(dims),
+                        ShapeText(arr.shape())
+                    ),
+                ));
+            }
+            Ok(arr.clone())
+        }
+    }
+}
+
+/// Apply `f` to each item of `x` (trailing shape `item`) giving items of shape `out_item`.
+///
+/// One item runs on the calling thread with the `single` workspace when one is given; a stack of
+/// items runs with the GIL released, in parallel above the core's batch threshold, with one
+/// workspace per worker made by `init`.
+#[allow(clippy::too_many_arguments)]
+pub fn map_items<'py, D, I, F>(
+    py: Python<'py>,
+    x: &Bound<'py, PyAny>,
+    name: &str,
+    item: &[usize],
+    out_item: &[usize],
+    out: Option<&Bound<'py, PyAny>>,
+    single: Option<&mut D>,
+    init: I,
+    f: F,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>>
+where
+    I: Fn() -> D + Sync + Send,
+    F: Fn(&mut D, &[f64], &mut [f64]) -> ricon::Result<()> + Sync + Send,
+{
+    let xa = input(x, name)?;
+    let batch = batch_of(name, xa.shape(), item)?;
+    let mut dims: Vec<usize> = batch.into_iter().collect();
+    dims.extend(out_item);
+    let y = output(py, out, &dims)?;
+    {
+        let xs = xa.as_slice()?;
+        let mut yw = y.readwrite();
+        let ys = yw.as_slice_mut()?;
+        match (batch, single) {
+            (None, Some(data)) => f(data, xs, ys),
+            (None, None) => f(&mut init(), xs, ys),
+            (Some(_), _) => {
+                let (in_w, out_w) = (item.iter().product(), out_item.iter().product());
+                py.detach(|| map_rows(xs, in_w, ys, out_w, &init, &f))
+            }
+        }
+        .py_err()?;
+    }
+    Ok(y)
+}

@@ -1,0 +1,529 @@
+//! `ricon.transforms`: homogeneous transforms, orientation sets and differential motion on numpy
+//! arrays. Each function takes one item or a stack of N items (leading dimension).
+
+use nalgebra::{Matrix3, Matrix4, Vector3};
+use numpy::{PyArray1, PyArrayDyn, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use ricon::spatial::{self, transform::ROTATION_TOLERANCE, Differential};
+use ricon::{Error, Result};
+
+use crate::convert::{input, map_items, scalar};
+use crate::errors::{raise, IntoPy};
+
+/// Copy a matrix into a row-major slice.
+pub fn put4(m: &Matrix4<f64>, out: &mut [f64]) {
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = m[(i / 4, i % 4)];
+    }
+}
+
+pub fn get4(x: &[f64]) -> Matrix4<f64> {
+    Matrix4::from_row_slice(x)
+}
+
+fn put3(v: &Vector3<f64>, out: &mut [f64]) {
+    out.copy_from_slice(v.as_slice());
+}
+
+/// The rotation block of a (3, 3) rotation or (4, 4) transform item, validated.
+fn rotation_of(x: &[f64], arg: &'static str) -> Result<Matrix3<f64>> {
+    let r = if x.len() == 16 {
+        let t = get4(x);
+        spatial::check_transform(arg, &t, ROTATION_TOLERANCE)?;
+        t.fixed_view::<3, 3>(0, 0).into()
+    } else {
+        Matrix3::from_row_slice(x)
+    };
+    spatial::check_rotation(arg, &r, ROTATION_TOLERANCE)?;
+    Ok(r)
+}
+
+/// Trailing item shape of a rotation argument: (3, 3) or (4, 4).
+fn rotation_item(x: &Bound<'_, PyAny>, name: &str) -> PyResult<&'static [usize]> {
+    let shape = input(x, name)?.shape().to_vec();
+    match shape.as_slice() {
+        [.., 3, 3] => Ok(&[3, 3]),
+        [.., 4, 4] => Ok(&[4, 4]),
+        _ => Err(raise(
+            "ShapeError",
+            format!("{name}: expected a rotation (3, 3) or transform (4, 4), or a stack of them, got shape {shape:?}"),
+        )),
+    }
+}
+
+/// Three scalars as one (3,) array, or the first argument as given when the others are absent.
+fn pack3<'py>(
+    py: Python<'py>,
+    a: &Bound<'py, PyAny>,
+    b: Option<&Bound<'py, PyAny>>,
+    c: Option<&Bound<'py, PyAny>>,
+    names: [&str; 3],
+) -> PyResult<Bound<'py, PyAny>> {
+    match (b, c) {
+        (None, None) => Ok(a.clone()),
+        (Some(b), Some(c)) => {
+            let v = [
+                scalar(a, names[0])?,
+                scalar(b, names[1])?,
+                scalar(c, names[2])?,
+            ];
+            Ok(PyArray1::from_slice(py, &v).into_any())
+        }
+        _ => Err(raise(
+            "ArgumentError",
+            format!(
+                "give {}, {} and {} as three numbers, or one array of shape (3,) or (N, 3)",
+                names[0], names[1], names[2]
+            ),
+        )),
+    }
+}
+
+fn finite(x: &[f64], arg: &'static str) -> Result<()> {
+    ricon::error::check_finite(arg, x)
+}
+
+type Out<'py> = PyResult<Bound<'py, PyArrayDyn<f64>>>;
+
+/// Trans(x, y, z): a pure translation; `trans(p)` with p of shape (3,) or (N, 3) also works.
+#[pyfunction]
+#[pyo3(signature = (x, y=None, z=None, out=None))]
+fn trans<'py>(
+    py: Python<'py>,
+    x: &Bound<'py, PyAny>,
+    y: Option<&Bound<'py, PyAny>>,
+    z: Option<&Bound<'py, PyAny>>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    let p = pack3(py, x, y, z, ["x", "y", "z"])?;
+    map_items(
+        py,
+        &p,
+        "p",
+        &[3],
+        &[4, 4],
+        out,
+        None,
+        || (),
+        |_, p, t| {
+            finite(p, "p")?;
+            put4(&spatial::trans(p[0], p[1], p[2]), t);
+            Ok(())
+        },
+    )
+}
+
+fn elementary<'py>(
+    py: Python<'py>,
+    theta: &Bound<'py, PyAny>,
+    out: Option<&Bound<'py, PyAny>>,
+    rot: fn(f64) -> Matrix3<f64>,
+) -> Out<'py> {
+    map_items(
+        py,
+        theta,
+        "theta",
+        &[],
+        &[4, 4],
+        out,
+        None,
+        || (),
+        move |_, th, t| {
+            finite(th, "theta")?;
+            put4(&spatial::homogeneous(&rot(th[0]), &Vector3::zeros()), t);
+            Ok(())
+        },
+    )
+}
+
+/// Rot(x, θ) as a (4, 4) transform; θ scalar or (N,).
+#[pyfunction]
+#[pyo3(signature = (theta, out=None))]
+fn rotx<'py>(
+    py: Python<'py>,
+    theta: &Bound<'py, PyAny>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    elementary(py, theta, out, spatial::rot_x)
+}
+
+/// Rot(y, θ) as a (4, 4) transform; θ scalar or (N,).
+#[pyfunction]
+#[pyo3(signature = (theta, out=None))]
+fn roty<'py>(
+    py: Python<'py>,
+    theta: &Bound<'py, PyAny>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    elementary(py, theta, out, spatial::rot_y)
+}
+
+/// Rot(z, θ) as a (4, 4) transform; θ scalar or (N,).
+#[pyfunction]
+#[pyo3(signature = (theta, out=None))]
+fn rotz<'py>(
+    py: Python<'py>,
+    theta: &Bound<'py, PyAny>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    elementary(py, theta, out, spatial::rot_z)
+}
+
+/// Rot(k, θ): rotation by θ about the axis k (normalised); θ scalar or (N,).
+#[pyfunction]
+#[pyo3(signature = (axis, theta, out=None))]
+fn rot<'py>(
+    py: Python<'py>,
+    axis: &Bound<'py, PyAny>,
+    theta: &Bound<'py, PyAny>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    let k = input(axis, "axis")?;
+    let k = k.as_slice()?;
+    if k.len() != 3 {
+        return Err(raise(
+            "ShapeError",
+            format!("axis: expected shape (3,), got {} values", k.len()),
+        ));
+    }
+    finite(k, "axis").py_err()?;
+    let k = Vector3::new(k[0], k[1], k[2]);
+    let norm = k.norm();
+    if norm < 1e-12 {
+        return Err(raise(
+            "ArgumentError",
+            format!("axis: expected a non-zero vector, got length {norm:.3e}"),
+        ));
+    }
+    let k = k / norm;
+    map_items(
+        py,
+        theta,
+        "theta",
+        &[],
+        &[4, 4],
+        out,
+        None,
+        || (),
+        move |_, th, t| {
+            finite(th, "theta")?;
+            put4(
+                &spatial::homogeneous(&spatial::rot_axis(&k, th[0]), &Vector3::zeros()),
+                t,
+            );
+            Ok(())
+        },
+    )
+}
+
+/// Packed equivalent angle and axis (θ, kx, ky, kz) of rotations (3, 3) or transforms (4, 4).
+#[pyfunction]
+fn _angle_axis<'py>(py: Python<'py>, t: &Bound<'py, PyAny>) -> Out<'py> {
+    let item = rotation_item(t, "T")?;
+    map_items(
+        py,
+        t,
+        "T",
+        item,
+        &[4],
+        None,
+        None,
+        || (),
+        |_, x, y| {
+            let (theta, k) = spatial::angle_axis(&rotation_of(x, "T")?);
+            y[0] = theta;
+            put3(&k, &mut y[1..]);
+            Ok(())
+        },
+    )
+}
+
+/// Euler(φ, θ, ψ) = Rot(z, φ)·Rot(y, θ)·Rot(z, ψ) as (4, 4); three numbers or angles (N, 3).
+#[pyfunction]
+#[pyo3(signature = (phi, theta=None, psi=None, out=None))]
+fn euler_zyz<'py>(
+    py: Python<'py>,
+    phi: &Bound<'py, PyAny>,
+    theta: Option<&Bound<'py, PyAny>>,
+    psi: Option<&Bound<'py, PyAny>>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    let a = pack3(py, phi, theta, psi, ["phi", "theta", "psi"])?;
+    map_items(
+        py,
+        &a,
+        "angles",
+        &[3],
+        &[4, 4],
+        out,
+        None,
+        || (),
+        |_, a, t| {
+            finite(a, "angles")?;
+            put4(
+                &spatial::homogeneous(&spatial::euler_zyz(a[0], a[1], a[2]), &Vector3::zeros()),
+                t,
+            );
+            Ok(())
+        },
+    )
+}
+
+/// ZYZ Euler angles (φ, θ, ψ), θ ∈ [0, π]; φ = 0 at the singular θ = 0, π.
+#[pyfunction]
+fn to_euler_zyz<'py>(py: Python<'py>, t: &Bound<'py, PyAny>) -> Out<'py> {
+    let item = rotation_item(t, "T")?;
+    map_items(
+        py,
+        t,
+        "T",
+        item,
+        &[3],
+        None,
+        None,
+        || (),
+        |_, x, y| {
+            let (a, b, c) = spatial::to_euler_zyz(&rotation_of(x, "T")?);
+            y.copy_from_slice(&[a, b, c]);
+            Ok(())
+        },
+    )
+}
+
+/// RPY(roll, pitch, yaw) = Rot(z, yaw)·Rot(y, pitch)·Rot(x, roll) as (4, 4).
+#[pyfunction]
+#[pyo3(signature = (roll, pitch=None, yaw=None, out=None))]
+fn rpy<'py>(
+    py: Python<'py>,
+    roll: &Bound<'py, PyAny>,
+    pitch: Option<&Bound<'py, PyAny>>,
+    yaw: Option<&Bound<'py, PyAny>>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    let a = pack3(py, roll, pitch, yaw, ["roll", "pitch", "yaw"])?;
+    map_items(
+        py,
+        &a,
+        "angles",
+        &[3],
+        &[4, 4],
+        out,
+        None,
+        || (),
+        |_, a, t| {
+            finite(a, "angles")?;
+            put4(
+                &spatial::homogeneous(&spatial::rpy(a[0], a[1], a[2]), &Vector3::zeros()),
+                t,
+            );
+            Ok(())
+        },
+    )
+}
+
+/// (roll, pitch, yaw) with pitch ∈ [−π/2, π/2]; yaw = 0 at gimbal lock.
+#[pyfunction]
+fn to_rpy<'py>(py: Python<'py>, t: &Bound<'py, PyAny>) -> Out<'py> {
+    let item = rotation_item(t, "T")?;
+    map_items(
+        py,
+        t,
+        "T",
+        item,
+        &[3],
+        None,
+        None,
+        || (),
+        |_, x, y| {
+            let (r, p, w) = spatial::to_rpy(&rotation_of(x, "T")?);
+            y.copy_from_slice(&[r, p, w]);
+            Ok(())
+        },
+    )
+}
+
+/// Unit quaternion (w, x, y, z), w ≥ 0, of rotations or transforms.
+#[pyfunction]
+fn quaternion<'py>(py: Python<'py>, t: &Bound<'py, PyAny>) -> Out<'py> {
+    let item = rotation_item(t, "T")?;
+    map_items(
+        py,
+        t,
+        "T",
+        item,
+        &[4],
+        None,
+        None,
+        || (),
+        |_, x, y| {
+            y.copy_from_slice(&spatial::to_quaternion(&rotation_of(x, "T")?));
+            Ok(())
+        },
+    )
+}
+
+/// The (4, 4) rotation of quaternions (w, x, y, z), normalised first.
+#[pyfunction]
+#[pyo3(signature = (q, out=None))]
+fn from_quaternion<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    map_items(
+        py,
+        q,
+        "q",
+        &[4],
+        &[4, 4],
+        out,
+        None,
+        || (),
+        |_, q, t| {
+            finite(q, "q")?;
+            let r = spatial::from_quaternion([q[0], q[1], q[2], q[3]]).ok_or_else(|| {
+                Error::InvalidArgument {
+                    arg: "q",
+                    expected: "a non-zero quaternion".into(),
+                    got: format!("{q:?}"),
+                }
+            })?;
+            put4(&spatial::homogeneous(&r, &Vector3::zeros()), t);
+            Ok(())
+        },
+    )
+}
+
+/// Inverse of homogeneous transforms, [Rᵀ −Rᵀp; 0 1], without a general matrix inverse.
+#[pyfunction]
+#[pyo3(signature = (t, out=None))]
+fn inverse<'py>(
+    py: Python<'py>,
+    t: &Bound<'py, PyAny>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    map_items(
+        py,
+        t,
+        "T",
+        &[4, 4],
+        &[4, 4],
+        out,
+        None,
+        || (),
+        |_, x, y| {
+            let t = get4(x);
+            spatial::check_transform("T", &t, ROTATION_TOLERANCE)?;
+            put4(&spatial::inverse(&t), y);
+            Ok(())
+        },
+    )
+}
+
+fn motion(x: &[f64]) -> Differential {
+    Differential {
+        d: Vector3::new(x[0], x[1], x[2]),
+        delta: Vector3::new(x[3], x[4], x[5]),
+    }
+}
+
+/// The differential operator Δ (4, 4) of differential motions [d; δ] (6,) or (N, 6).
+#[pyfunction]
+#[pyo3(signature = (motion6, out=None))]
+fn delta<'py>(
+    py: Python<'py>,
+    motion6: &Bound<'py, PyAny>,
+    out: Option<&Bound<'py, PyAny>>,
+) -> Out<'py> {
+    map_items(
+        py,
+        motion6,
+        "motion",
+        &[6],
+        &[4, 4],
+        out,
+        None,
+        || (),
+        |_, x, y| {
+            finite(x, "motion")?;
+            put4(&spatial::delta_matrix(&motion(x)), y);
+            Ok(())
+        },
+    )
+}
+
+fn single_transform(t: &Bound<'_, PyAny>, name: &'static str) -> PyResult<Matrix4<f64>> {
+    let a = input(t, name)?;
+    if a.shape() != [4, 4] {
+        return Err(raise(
+            "ShapeError",
+            format!("{name}: expected shape (4, 4), got {:?}", a.shape()),
+        ));
+    }
+    let m = get4(a.as_slice()?);
+    spatial::check_transform(name, &m, ROTATION_TOLERANCE).py_err()?;
+    Ok(m)
+}
+
+fn motion_out<'py>(py: Python<'py>, m: &Differential) -> Bound<'py, PyArray1<f64>> {
+    let v = [m.d.x, m.d.y, m.d.z, m.delta.x, m.delta.y, m.delta.z];
+    PyArray1::from_slice(py, &v)
+}
+
+/// A base-frame differential motion [d; δ] expressed in the frame T (ᵀΔ = T⁻¹ΔT).
+#[pyfunction]
+fn delta_to_frame<'py>(
+    py: Python<'py>,
+    t: &Bound<'py, PyAny>,
+    motion6: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let t = single_transform(t, "T")?;
+    let m = input(motion6, "motion")?;
+    let m = m.as_slice()?;
+    if m.len() != 6 {
+        return Err(raise(
+            "ShapeError",
+            format!("motion: expected shape (6,), got {} values", m.len()),
+        ));
+    }
+    finite(m, "motion").py_err()?;
+    Ok(motion_out(py, &spatial::delta_to_frame(&t, &motion(m))))
+}
+
+/// The base-frame differential motion [d; δ] taking T0 to the nearby T1 (first order).
+#[pyfunction]
+fn tr2delta<'py>(
+    py: Python<'py>,
+    t0: &Bound<'py, PyAny>,
+    t1: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let a = single_transform(t0, "T0")?;
+    let b = single_transform(t1, "T1")?;
+    Ok(motion_out(py, &spatial::tr2delta(&a, &b)))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let t = PyModule::new(m.py(), "transforms")?;
+    for f in [
+        wrap_pyfunction!(trans, &t)?,
+        wrap_pyfunction!(rotx, &t)?,
+        wrap_pyfunction!(roty, &t)?,
+        wrap_pyfunction!(rotz, &t)?,
+        wrap_pyfunction!(rot, &t)?,
+        wrap_pyfunction!(_angle_axis, &t)?,
+        wrap_pyfunction!(euler_zyz, &t)?,
+        wrap_pyfunction!(to_euler_zyz, &t)?,
+        wrap_pyfunction!(rpy, &t)?,
+        wrap_pyfunction!(to_rpy, &t)?,
+        wrap_pyfunction!(quaternion, &t)?,
+        wrap_pyfunction!(from_quaternion, &t)?,
+        wrap_pyfunction!(inverse, &t)?,
+        wrap_pyfunction!(delta, &t)?,
+        wrap_pyfunction!(delta_to_frame, &t)?,
+        wrap_pyfunction!(tr2delta, &t)?,
+    ] {
+        t.add_function(f)?;
+    }
+    m.add_submodule(&t)?;
+    Ok(())
+}

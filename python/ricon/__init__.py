@@ -1,0 +1,21 @@
+"""ricon: robot modelling and control, with a Rust core.
+
+Serial manipulators (:class:`ArmModel`, :func:`ricon.models.puma560`) and the spatial maths they
+rest on (:mod:`ricon.transforms`). Arrays in, arrays out: float64 numpy arrays whose leading
+dimension is the batch. SI units and radians throughout. Importing ricon imports no plotting
+library; :mod:`ricon.plot` and the report load matplotlib when used.
+"""
+
+from ricon import exceptions, models, transforms
+from ricon._ricon import ArmModel, IKSolution, Link, __version__, sr_inverse
+
+__all__ = [
+    "ArmModel",
+    "IKSolution",
+    "Link",
+    "__version__",
+    "exceptions",
+    "models",
+    "sr_inverse",
+    "transforms",
+]
