@@ -12,7 +12,7 @@ Conventions: ``rpy(roll, pitch, yaw) = Rot(z, yaw) Rot(y, pitch) Rot(x, roll)``;
 
 import numpy as np
 
-from ricon._ricon import transforms as _t
+from ricon import _ricon as _t
 
 trans = _t.trans
 rotx = _t.rotx

@@ -91,7 +91,7 @@ pub struct PyLink {
 #[pymethods]
 impl PyLink {
     #[new]
-    #[pyo3(signature = (kind="revolute", *, convention="dh", a=0.0, alpha=0.0, d=0.0, theta=0.0, origin=None, axis=None, offset=0.0, limits=None, name="", mass=0.0, com=None, inertia=None, motor_inertia=0.0, gear_ratio=1.0, viscous=0.0, coulomb=(0.0, 0.0)))]
+    #[pyo3(signature = (kind="revolute", *, convention="dh", a=0.0, alpha=0.0, d=0.0, theta=0.0, origin=None, axis=None, offset=0.0, limits=None, name="", mass=0.0, com=None, inertia=None, motor_inertia=0.0, gear_ratio=1.0, viscous=0.0, coulomb=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         kind: &str,
@@ -111,8 +111,9 @@ impl PyLink {
         motor_inertia: f64,
         gear_ratio: f64,
         viscous: f64,
-        coulomb: (f64, f64),
+        coulomb: Option<(f64, f64)>,
     ) -> PyResult<Self> {
+        let coulomb = coulomb.unwrap_or((0.0, 0.0));
         let kind = match kind {
             "revolute" | "R" => JointKind::Revolute,
             "prismatic" | "P" => JointKind::Prismatic,
@@ -732,17 +733,9 @@ impl PyArmModel {
             };
         let (mut qd, mut next) = (vec![0.0; n], vec![0.0; n]);
         let mut data = self.data.lock().expect("workspace lock");
-        let k = arm::resolved_rate_step(
-            &self.model,
-            &mut data,
-            &q,
-            &xdot,
-            dt,
-            gains.as_ref(),
-            &mut qd,
-            &mut next,
-        )
-        .py_err()?;
+        let k = arm::ResolvedRate::new(dt, gains)
+            .and_then(|rr| rr.step(&self.model, &mut data, &q, &xdot, &mut qd, &mut next))
+            .py_err()?;
         Ok((PyArray1::from_vec(py, next), PyArray1::from_vec(py, qd), k))
     }
 

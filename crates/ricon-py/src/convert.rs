@@ -20,9 +20,11 @@ pub fn input<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArr
     let py = obj.py();
     let kwargs = PyDict::new(py);
     kwargs.set_item("dtype", "float64")?;
+    kwargs.set_item("order", "C")?;
+    // asarray keeps 0-d scalars 0-d (ascontiguousarray would promote them to shape (1,)).
     let converted = py
         .import("numpy")?
-        .getattr("ascontiguousarray")?
+        .getattr("asarray")?
         .call((obj,), Some(&kwargs))
         .map_err(|_| {
             let got = obj

@@ -502,28 +502,27 @@ fn tr2delta<'py>(
     Ok(motion_out(py, &spatial::tr2delta(&a, &b)))
 }
 
+/// Add the transform functions to the extension module (re-exported by `ricon.transforms`).
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    let t = PyModule::new(m.py(), "transforms")?;
     for f in [
-        wrap_pyfunction!(trans, &t)?,
-        wrap_pyfunction!(rotx, &t)?,
-        wrap_pyfunction!(roty, &t)?,
-        wrap_pyfunction!(rotz, &t)?,
-        wrap_pyfunction!(rot, &t)?,
-        wrap_pyfunction!(_angle_axis, &t)?,
-        wrap_pyfunction!(euler_zyz, &t)?,
-        wrap_pyfunction!(to_euler_zyz, &t)?,
-        wrap_pyfunction!(rpy, &t)?,
-        wrap_pyfunction!(to_rpy, &t)?,
-        wrap_pyfunction!(quaternion, &t)?,
-        wrap_pyfunction!(from_quaternion, &t)?,
-        wrap_pyfunction!(inverse, &t)?,
-        wrap_pyfunction!(delta, &t)?,
-        wrap_pyfunction!(delta_to_frame, &t)?,
-        wrap_pyfunction!(tr2delta, &t)?,
+        wrap_pyfunction!(trans, m)?,
+        wrap_pyfunction!(rotx, m)?,
+        wrap_pyfunction!(roty, m)?,
+        wrap_pyfunction!(rotz, m)?,
+        wrap_pyfunction!(rot, m)?,
+        wrap_pyfunction!(_angle_axis, m)?,
+        wrap_pyfunction!(euler_zyz, m)?,
+        wrap_pyfunction!(to_euler_zyz, m)?,
+        wrap_pyfunction!(rpy, m)?,
+        wrap_pyfunction!(to_rpy, m)?,
+        wrap_pyfunction!(quaternion, m)?,
+        wrap_pyfunction!(from_quaternion, m)?,
+        wrap_pyfunction!(inverse, m)?,
+        wrap_pyfunction!(delta, m)?,
+        wrap_pyfunction!(delta_to_frame, m)?,
+        wrap_pyfunction!(tr2delta, m)?,
     ] {
-        t.add_function(f)?;
+        m.add_function(f)?;
     }
-    m.add_submodule(&t)?;
     Ok(())
 }

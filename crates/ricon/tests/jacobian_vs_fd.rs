@@ -3,10 +3,10 @@
 
 mod common;
 
-use nalgebra::{Dyn, Matrix3, Matrix4, Matrix6, Matrix6xX, OMatrix, Vector3, Vector6, U6};
+use nalgebra::{Dyn, Matrix3, Matrix4, Matrix6, Matrix6xX, OMatrix, Vector6, U6};
 use ricon::arm::{
     forward_kinematics, jacobian, jacobian_dot_qdot, jacobian_paul, manipulability,
-    models::puma560, resolved_rate_step, sr_inverse, ArmData, ArmModel, Frame, SrGains,
+    models::puma560, sr_inverse, ArmData, ArmModel, Frame, ResolvedRate, SrGains,
 };
 
 /// Central differences of the pose: the linear rows from the position, the angular rows from
@@ -159,29 +159,25 @@ fn sr_inverse_is_the_inverse_away_from_singularities_and_bounded_at_them() {
     assert!(jstar.iter().all(|v| v.is_finite()));
     let (mut qd, mut next) = ([0.0; 6], [0.0; 6]);
     let xdot = Vector6::new(0.0, 0.1, 0.0, 0.0, 0.0, 0.0);
-    assert!(
-        resolved_rate_step(&puma, &mut data, &qz, &xdot, 1e-3, None, &mut qd, &mut next).is_err()
-    );
-    resolved_rate_step(
-        &puma,
-        &mut data,
-        &qz,
-        &xdot,
-        1e-3,
-        Some(&gains),
-        &mut qd,
-        &mut next,
-    )
-    .unwrap();
+    let plain = ResolvedRate::new(1e-3, None).unwrap();
+    let robust = ResolvedRate::new(1e-3, Some(gains)).unwrap();
+    assert!(plain
+        .step(&puma, &mut data, &qz, &xdot, &mut qd, &mut next)
+        .is_err());
+    robust
+        .step(&puma, &mut data, &qz, &xdot, &mut qd, &mut next)
+        .unwrap();
     for i in 0..6 {
         assert!((next[i] - qz[i] - qd[i] * 1e-3).abs() < 1e-15);
     }
     // Resolved rate away from singularities: J q̇ reproduces the commanded twist.
     let xdot = Vector6::new(0.1, -0.2, 0.05, 0.3, 0.0, -0.1);
-    resolved_rate_step(&puma, &mut data, &q, &xdot, 1e-3, None, &mut qd, &mut next).unwrap();
+    plain
+        .step(&puma, &mut data, &q, &xdot, &mut qd, &mut next)
+        .unwrap();
     let j = jacobian(&puma, &mut data, &q, Frame::Base).unwrap().clone();
     let twist = j * nalgebra::DVector::from_column_slice(&qd);
     assert!((twist - nalgebra::DVector::from_column_slice(xdot.as_slice())).amax() < 1e-12);
-    let _ = Vector3::<f64>::zeros();
     assert!(SrGains { k0: -1.0, w0: 1.0 }.validate().is_err());
+    assert!(ResolvedRate::new(0.0, None).is_err());
 }

@@ -267,70 +267,86 @@ pub fn sr_inverse<'a>(
     Ok((out, k))
 }
 
-/// One resolved-rate step: q̇ = J⁻¹·ẋ (plain inverse, square arms) or q̇ = J*·ẋ (singularity-robust,
-/// when `gains` is given), with ẋ = [v; ω] in the world frame; writes q̇ into `qd` and q + q̇·dt into
-/// `q_next`, and returns the damping used (0 for the plain inverse).
-pub fn resolved_rate_step(
-    model: &ArmModel,
-    data: &mut ArmData,
-    q: &[f64],
-    xdot: &Vector6<f64>,
-    dt: f64,
-    gains: Option<&SrGains>,
-    qd: &mut [f64],
-    q_next: &mut [f64],
-) -> Result<f64> {
-    if let Some(i) = xdot.iter().position(|v| !v.is_finite()) {
-        return Err(Error::NonFinite {
-            arg: "xdot",
-            index: i,
-            value: xdot[i],
-        });
-    }
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(Error::InvalidArgument {
-            arg: "dt",
-            expected: "a finite time step > 0 s".into(),
-            got: dt.to_string(),
-        });
-    }
-    check_len("qd", qd, model.dof())?;
-    check_len("q_next", q_next, model.dof())?;
-    jacobian(model, data, q, Frame::Base)?;
-    let k = match gains {
-        Some(g) => {
-            let ArmData {
-                jacobian, inverse, ..
-            } = data;
-            let (inv, k) = sr_inverse(jacobian, g, inverse)?;
-            qd.copy_from_slice((inv * xdot).as_slice());
-            k
+/// Resolved-rate motion control (Whitney 1969): joint rates from a commanded tool twist through the
+/// plain inverse Jacobian (square arms) or, with `gains`, the singularity-robust inverse.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ResolvedRate {
+    /// Integration step (s).
+    pub dt: f64,
+    /// Singularity-robust gains; `None` for the plain inverse.
+    pub gains: Option<SrGains>,
+}
+
+impl ResolvedRate {
+    /// Check the step and gains once, so [`ResolvedRate::step`] need not.
+    pub fn new(dt: f64, gains: Option<SrGains>) -> Result<Self> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(Error::InvalidArgument {
+                arg: "dt",
+                expected: "a finite time step > 0 s".into(),
+                got: dt.to_string(),
+            });
         }
-        None => {
-            if model.dof() != 6 {
-                return Err(Error::InvalidArgument {
-                    arg: "gains",
-                    expected: "singularity-robust gains: the plain inverse needs a square (6-joint) Jacobian".into(),
-                    got: format!("{} joints", model.dof()),
-                });
+        if let Some(g) = &gains {
+            g.validate()?;
+        }
+        Ok(ResolvedRate { dt, gains })
+    }
+
+    /// One step: q̇ = J⁻¹·ẋ or J*·ẋ with ẋ = [v; ω] in the world frame; writes q̇ into `qd` and
+    /// q + q̇·dt into `q_next`, and returns the damping used (0 for the plain inverse).
+    pub fn step(
+        &self,
+        model: &ArmModel,
+        data: &mut ArmData,
+        q: &[f64],
+        xdot: &Vector6<f64>,
+        qd: &mut [f64],
+        q_next: &mut [f64],
+    ) -> Result<f64> {
+        if let Some(i) = xdot.iter().position(|v| !v.is_finite()) {
+            return Err(Error::NonFinite {
+                arg: "xdot",
+                index: i,
+                value: xdot[i],
+            });
+        }
+        check_len("qd", qd, model.dof())?;
+        check_len("q_next", q_next, model.dof())?;
+        jacobian(model, data, q, Frame::Base)?;
+        let k = match &self.gains {
+            Some(g) => {
+                let ArmData {
+                    jacobian, inverse, ..
+                } = data;
+                let (inv, k) = sr_inverse(jacobian, g, inverse)?;
+                qd.copy_from_slice((inv * xdot).as_slice());
+                k
             }
-            let square: Matrix6<f64> = data.jacobian.fixed_columns::<6>(0).into();
-            let rate = square
-                .lu()
-                .solve(xdot)
-                .filter(|r| r.iter().all(|v| v.is_finite()))
-                .ok_or_else(|| Error::Singular {
-                    what: "Jacobian",
-                    detail:
-                        "J is singular at this configuration; use the singularity-robust inverse"
-                            .into(),
-                })?;
-            qd.copy_from_slice(rate.as_slice());
-            0.0
+            None => {
+                if model.dof() != 6 {
+                    return Err(Error::InvalidArgument {
+                        arg: "gains",
+                        expected: "singularity-robust gains: the plain inverse needs a square (6-joint) Jacobian".into(),
+                        got: format!("{} joints", model.dof()),
+                    });
+                }
+                let square: Matrix6<f64> = data.jacobian.fixed_columns::<6>(0).into();
+                let rate = square
+                    .lu()
+                    .solve(xdot)
+                    .filter(|r| r.iter().all(|v| v.is_finite()))
+                    .ok_or_else(|| Error::Singular {
+                        what: "Jacobian",
+                        detail: "J is singular at this configuration; use the singularity-robust inverse".into(),
+                    })?;
+                qd.copy_from_slice(rate.as_slice());
+                0.0
+            }
+        };
+        for ((next, &q0), &rate) in q_next.iter_mut().zip(q).zip(qd.iter()) {
+            *next = q0 + rate * self.dt;
         }
-    };
-    for ((next, &q0), &rate) in q_next.iter_mut().zip(q).zip(qd.iter()) {
-        *next = q0 + rate * dt;
+        Ok(k)
     }
-    Ok(k)
 }

@@ -9,8 +9,8 @@ pub mod models;
 
 pub use data::ArmData;
 pub use jacobian::{
-    jacobian, jacobian_dot_qdot, jacobian_paul, manipulability, resolved_rate_step, sr_inverse,
-    Frame, Manipulability, SrGains,
+    jacobian, jacobian_dot_qdot, jacobian_paul, manipulability, sr_inverse, Frame, Manipulability,
+    ResolvedRate, SrGains,
 };
 pub use kinematics::{forward_kinematics, link_frames};
 pub use model::{Actuator, ArmModel, Geometry, Inertial, JointKind, Link};

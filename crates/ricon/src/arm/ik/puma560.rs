@@ -566,6 +566,17 @@ impl Puma560Ik {
     }
 }
 
+/// One pose's input and output slices in a batch solve.
+type BatchRow<'a> = (
+    &'a [f64],
+    &'a mut [f64],
+    &'a mut [bool],
+    &'a mut [f64],
+    &'a mut [f64],
+    &'a mut [bool],
+    &'a mut [u8],
+);
+
 /// Output buffers of a batch solve, one entry per pose and branch (row-major, branches inner).
 pub struct IkBatch<'a> {
     /// Joint values, 6 per branch.
@@ -609,18 +620,7 @@ impl Puma560Ik {
             });
         }
         let solve_one = |data: &mut ArmData,
-                         (row, (t, q, ok, pe, re, ws, fc)): (
-            usize,
-            (
-                &[f64],
-                &mut [f64],
-                &mut [bool],
-                &mut [f64],
-                &mut [f64],
-                &mut [bool],
-                &mut [u8],
-            ),
-        )|
+                         (row, (t, q, ok, pe, re, ws, fc)): (usize, BatchRow<'_>)|
          -> Result<()> {
             let t = Matrix4::from_row_slice(t);
             let all = self

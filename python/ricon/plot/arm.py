@@ -1,0 +1,44 @@
+"""3-D stick figures of serial arms: links as lines between successive frame origins."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from ricon import ArmModel
+
+
+def configure_3d(ax: Axes, reach: float, title: str | None = None) -> None:
+    """Equal-aspect axes of half-width ``reach`` (m) centred on the base, labelled in metres."""
+    ax.set_xlim(-reach, reach)
+    ax.set_ylim(-reach, reach)
+    ax.set_zlim(-reach * 0.5, reach * 1.5)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+    if title:
+        ax.set_title(title, fontsize=10)
+
+
+def arm_3d(
+    ax: Axes, robot: ArmModel, q: np.ndarray, color: str = "C0", frame_scale: float = 0.08
+) -> np.ndarray:
+    """Draw ``robot`` at joint values ``q`` on 3-D axes ``ax``; returns the frame origins (n+2, 3).
+
+    Joints are dots, links are lines between frame origins, and the tool frame is drawn as
+    red/green/blue x/y/z axes of length ``frame_scale``.
+    """
+    frames = robot.link_frames(np.asarray(q, dtype=float))
+    origins = frames[:, :3, 3]
+    ax.plot(*origins.T, "-", color=color, lw=3, solid_capstyle="round")
+    ax.plot(*origins[:-1].T, "o", color="k", ms=4)
+    tool = frames[-1]
+    for axis, c in zip(range(3), ("r", "g", "b"), strict=True):
+        tip = tool[:3, 3] + frame_scale * tool[:3, axis]
+        ax.plot(*np.stack([tool[:3, 3], tip]).T, "-", color=c, lw=1.5)
+    return origins

@@ -1,0 +1,119 @@
+"""The ``ricon demo`` report: a self-contained folder with ``index.html`` and PNG figures.
+
+Each chapter is a module with ``TITLE`` and ``build(ctx) -> Chapter``; later capabilities add
+chapters to :data:`CHAPTERS`.
+"""
+
+from __future__ import annotations
+
+import html
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ricon import __version__
+
+
+@dataclass
+class Section:
+    heading: str
+    text: str = ""
+    figure: str | None = None
+    table: list[list[str]] | None = None
+
+
+@dataclass
+class Chapter:
+    title: str
+    sections: list[Section] = field(default_factory=list)
+    summary: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Context:
+    """Where a chapter writes its figures, and the progress callback it reports steps to."""
+
+    out: Path
+    step: object = None
+
+    def save(self, fig: object, name: str) -> str:
+        import matplotlib.pyplot as plt
+
+        fig.savefig(self.out / name, dpi=110, bbox_inches="tight")  # type: ignore[attr-defined]
+        plt.close(fig)  # type: ignore[arg-type]
+        if callable(self.step):
+            self.step(name)
+        return name
+
+
+def _chapters() -> list:
+    from ricon.report import kinematics
+
+    return [kinematics]
+
+
+STYLE = """
+body { font-family: system-ui, sans-serif; max-width: 1100px; margin: 2em auto; color: #222; }
+h1 { border-bottom: 2px solid #444; } h2 { margin-top: 2em; border-bottom: 1px solid #aaa; }
+img { max-width: 100%; } table { border-collapse: collapse; font-size: 0.9em; }
+td, th { border: 1px solid #bbb; padding: 2px 8px; text-align: right; }
+pre { background: #f4f4f4; padding: 0.6em; overflow-x: auto; } .summary li { margin: 0.2em 0; }
+"""
+
+
+def _section_html(s: Section) -> str:
+    parts = [f"<h3>{html.escape(s.heading)}</h3>"]
+    if s.text:
+        parts.append(s.text)
+    if s.table:
+        head, *rows = s.table
+        cells = "".join(f"<th>{html.escape(c)}</th>" for c in head)
+        body = "".join(
+            "<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>" for row in rows
+        )
+        parts.append(f"<table><tr>{cells}</tr>{body}</table>")
+    if s.figure:
+        parts.append(f'<img src="{html.escape(s.figure)}" alt="{html.escape(s.heading)}">')
+    return "\n".join(parts)
+
+
+def write_html(out: Path, chapters: list[Chapter], seconds: float) -> Path:
+    body = []
+    for c in chapters:
+        body.append(f"<h2>{html.escape(c.title)}</h2>")
+        if c.summary:
+            items = "".join(f"<li>{html.escape(x)}</li>" for x in c.summary)
+            body.append(f'<ul class="summary">{items}</ul>')
+        body.extend(_section_html(s) for s in c.sections)
+    page = (
+        "<!DOCTYPE html><html><head><meta charset='utf-8'><title>ricon report</title>"
+        f"<style>{STYLE}</style></head><body><h1>ricon {html.escape(__version__)} report</h1>"
+        f"<p>Built in {seconds:.1f} s. Units: metres, radians, seconds.</p>"
+        + "\n".join(body)
+        + "</body></html>"
+    )
+    path = out / "index.html"
+    path.write_text(page, encoding="utf-8")
+    return path
+
+
+def build(out: Path, progress: bool = True) -> tuple[Path, list[Chapter]]:
+    """Build every chapter into the folder ``out``; returns the index path and the chapters."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from tqdm import tqdm
+
+    out.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    modules = _chapters()
+    total = sum(m.STEPS for m in modules)
+    with tqdm(total=total, desc="ricon demo", unit="fig", disable=not progress) as bar:
+
+        def step(name: str) -> None:
+            bar.set_postfix_str(name)
+            bar.update(1)
+
+        ctx = Context(out=out, step=step)
+        chapters = [m.build(ctx) for m in modules]
+    return write_html(out, chapters, time.perf_counter() - start), chapters

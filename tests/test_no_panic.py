@@ -1,0 +1,97 @@
+"""No Rust panic reaches Python: every public entry point fed malformed arguments raises a typed
+exception (a RiconError, TypeError or ValueError), never pyo3's PanicException."""
+
+import itertools
+
+import numpy as np
+import pytest
+
+import ricon
+from ricon import transforms as tf
+from ricon.exceptions import RiconError
+
+GARBAGE = [
+    None,
+    "text",
+    [],
+    [[]],
+    np.array([]),
+    np.zeros((0, 6)),
+    np.zeros((0, 4, 4)),
+    np.nan,
+    np.inf,
+    -1e308,
+    np.zeros(3),
+    np.zeros(6),
+    np.full(6, np.nan),
+    np.zeros((4, 4)),
+    np.full((4, 4), np.inf),
+    np.eye(4),
+    np.eye(3),
+    np.zeros((2, 4, 4)),
+    np.zeros((3, 6), dtype=np.int64),
+    np.zeros((6, 6)),
+    np.ones((5, 5, 5)),
+    np.asfortranarray(np.ones((6, 3))),
+    np.zeros((4, 4))[::2],
+    [1, "a"],
+    {"a": 1},
+]
+
+
+def entry_points():
+    puma = ricon.models.puma560()
+    calls = {
+        "trans": tf.trans,
+        "rotx": tf.rotx,
+        "rot": lambda a, b: tf.rot(a, b),
+        "angle_axis": tf.angle_axis,
+        "rpy": tf.rpy,
+        "to_rpy": tf.to_rpy,
+        "euler_zyz": tf.euler_zyz,
+        "to_euler_zyz": tf.to_euler_zyz,
+        "quaternion": tf.quaternion,
+        "from_quaternion": tf.from_quaternion,
+        "inverse": tf.inverse,
+        "delta": tf.delta,
+        "delta_to_frame": lambda a, b: tf.delta_to_frame(a, b),
+        "tr2delta": lambda a, b: tf.tr2delta(a, b),
+        "fk": puma.forward_kinematics,
+        "fk_out": lambda a, b: puma.forward_kinematics(a, out=b),
+        "link_frames": puma.link_frames,
+        "jacobian": puma.jacobian,
+        "jacobian_dot": lambda a, b: puma.jacobian_dot(a, b),
+        "manipulability": puma.manipulability,
+        "rr_step": lambda a, b: puma.resolved_rate_step(a, b, 1e-3, k0=1e-3, w0=1e-2),
+        "ik": puma.inverse_kinematics,
+        "ik_all": puma.inverse_kinematics_all,
+        "sr_inverse": lambda a, b: ricon.sr_inverse(a, 1e-3, 1e-2),
+        "check_limits": puma.check_limits,
+        "link": lambda a, b: ricon.Link("revolute", convention="placement", origin=a, axis=b),
+        "arm": lambda a, b: ricon.ArmModel([ricon.Link()], base=a, tool=b),
+    }
+    return calls
+
+
+@pytest.mark.parametrize("name", sorted(entry_points()))
+def test_malformed_arguments_raise_typed_errors(name):
+    f = entry_points()[name]
+    two = name in {
+        "rot",
+        "delta_to_frame",
+        "tr2delta",
+        "fk_out",
+        "jacobian_dot",
+        "rr_step",
+        "sr_inverse",
+        "link",
+        "arm",
+    }
+    args = itertools.product(GARBAGE, repeat=2) if two else ((g,) for g in GARBAGE)
+    for a in args:
+        try:
+            f(*a)
+        except (RiconError, TypeError, ValueError):
+            pass
+        except BaseException as e:  # PanicException derives from BaseException
+            pytest.fail(f"{name}{a!r} raised {type(e).__name__}: {e}")

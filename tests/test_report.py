@@ -1,0 +1,32 @@
+"""`ricon demo` writes a self-contained report folder and prints a summary."""
+
+import subprocess
+import sys
+
+
+def test_demo_writes_the_report(tmp_path):
+    out = tmp_path / "report"
+    run = subprocess.run(
+        [sys.executable, "-m", "ricon.cli", "demo", "--out", str(out), "--no-progress"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert "report written to" in run.stdout and "Kinematics of the PUMA 560" in run.stdout
+    index = (out / "index.html").read_text()
+    pngs = sorted(p.name for p in out.glob("*.png"))
+    assert pngs == [
+        "kinematics_configurations.png",
+        "kinematics_ik_branches.png",
+        "kinematics_wrist_singularity.png",
+    ]
+    for name in pngs:
+        assert f'src="{name}"' in index
+        assert (out / name).stat().st_size > 10_000
+    assert "http" not in index  # self-contained: nothing fetched from elsewhere
+
+
+def test_import_ricon_loads_no_plotting_library():
+    code = "import sys, ricon; ricon.models.puma560(); print('matplotlib' in sys.modules)"
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert run.stdout.strip() == "False"
