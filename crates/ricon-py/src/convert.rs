@@ -137,8 +137,14 @@ where
     let y = output(py, out, &dims)?;
     {
         let xs = xa.as_slice()?;
-        let mut yw = y.readwrite();
-        let ys = yw.as_slice_mut()?;
+        // A caller's `out` is borrowed through numpy's borrow checker; an array made here has no
+        // other reference, so writing it directly skips that bookkeeping on the single-call path.
+        let mut borrowed = out.map(|_| y.readwrite());
+        let ys = match borrowed.as_mut() {
+            Some(yw) => yw.as_slice_mut()?,
+            // SAFETY: `y` was created by `output` above and has not been shared with anyone.
+            None => unsafe { y.as_slice_mut()? },
+        };
         match (batch, single) {
             (None, Some(data)) => f(data, xs, ys),
             (None, None) => f(&mut init(), xs, ys),

@@ -1,42 +1,81 @@
-//! Core kinematics timings on the PUMA 560: forward kinematics, Jacobian, all eight IK branches.
+//! Core kinematics timings on the PUMA 560: forward kinematics, Jacobians, all eight IK branches
+//! (with and without the forward-kinematics check of each), and a parallel IK batch.
+
+use std::time::Duration;
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use ricon::arm::ik::{IkOptions, Puma560Ik};
+use ricon::arm::ik::{IkBatch, IkOptions, Puma560Ik};
 use ricon::arm::{
-    forward_kinematics, jacobian, jacobian_dot_qdot, models::puma560, ArmData, Frame,
+    forward_kinematics, jacobian, jacobian_dot_qdot, jacobian_paul, models::puma560, ArmData, Frame,
 };
 
 fn kinematics(c: &mut Criterion) {
     let puma = puma560();
     let mut data = ArmData::new(&puma);
     let q = [0.1, 0.7, -0.4, 0.3, 0.9, -0.2];
-    c.bench_function("sincos6", |b| {
-        b.iter(|| {
-            let q: &[f64; 6] = black_box(&q);
-            let mut a = 0.0;
-            for x in q.iter() {
-                let (s, c): (f64, f64) = x.sin_cos();
-                a += s * c;
-            }
-            a
-        })
-    });
-    c.bench_function("fk_puma560", |b| {
+    c.bench_function("fk", |b| {
         b.iter(|| forward_kinematics(&puma, &mut data, black_box(&q)).unwrap())
     });
-    c.bench_function("jacobian_puma560", |b| {
+    c.bench_function("jacobian_geometric", |b| {
         b.iter(|| {
             jacobian(&puma, &mut data, black_box(&q), Frame::Base).unwrap();
         })
     });
-    c.bench_function("jacobian_dot_qdot_puma560", |b| {
+    c.bench_function("jacobian_paul", |b| {
+        b.iter(|| {
+            jacobian_paul(&puma, &mut data, black_box(&q), Frame::Tool).unwrap();
+        })
+    });
+    c.bench_function("jacobian_dot_qdot", |b| {
         b.iter(|| jacobian_dot_qdot(&puma, &mut data, black_box(&q), black_box(&q)).unwrap())
     });
     let ik = Puma560Ik::new(&puma).unwrap();
     let t = forward_kinematics(&puma, &mut data, &q).unwrap();
-    c.bench_function("ik_all_branches_puma560", |b| {
+    let solve_only = IkOptions {
+        residuals: false,
+        ..Default::default()
+    };
+    c.bench_function("ik_all_branches", |b| {
+        b.iter(|| {
+            ik.solve_all(&puma, &mut data, black_box(&t), &solve_only)
+                .unwrap()
+        })
+    });
+    c.bench_function("ik_all_branches_with_residuals", |b| {
         b.iter(|| {
             ik.solve_all(&puma, &mut data, black_box(&t), &IkOptions::default())
+                .unwrap()
+        })
+    });
+
+    let n = 10_000;
+    let poses: Vec<f64> = (0..n)
+        .flat_map(|i| {
+            let x = i as f64 * 1e-3;
+            let qi = [x.sin(), 0.7 - x.cos(), x, 0.3 * x, 0.9, -x];
+            let t = forward_kinematics(&puma, &mut data, &qi).unwrap();
+            t.transpose().iter().copied().collect::<Vec<_>>()
+        })
+        .collect();
+    let (mut qo, mut ok, mut pe, mut re, mut ws, mut fc) = (
+        vec![0.0; 48 * n],
+        vec![false; 8 * n],
+        vec![0.0; 8 * n],
+        vec![0.0; 8 * n],
+        vec![false; 8 * n],
+        vec![0u8; 8 * n],
+    );
+    c.bench_function("ik_all_branches_batch_10k_parallel", |b| {
+        b.iter(|| {
+            let out = IkBatch {
+                q: &mut qo,
+                success: &mut ok,
+                position_error: &mut pe,
+                rotation_error: &mut re,
+                wrist_singular: &mut ws,
+                failure: &mut fc,
+            };
+            ik.solve_batch(&puma, &poses, None, &solve_only, out)
                 .unwrap()
         })
     });
@@ -44,7 +83,9 @@ fn kinematics(c: &mut Criterion) {
 
 criterion_group! {
     name = benches;
-    config = Criterion::default().warm_up_time(std::time::Duration::from_millis(300)).measurement_time(std::time::Duration::from_secs(1));
+    config = Criterion::default()
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1));
     targets = kinematics
 }
 criterion_main!(benches);

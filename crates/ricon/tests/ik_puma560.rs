@@ -7,12 +7,12 @@ use std::f64::consts::PI;
 
 use nalgebra::{Matrix4, Vector3};
 use rand::Rng;
-use ricon::arm::ik::{Config, Failure, IkOptions, Puma560Ik};
+use ricon::arm::ik::{Config, Failure, IkBatch, IkOptions, Puma560Ik};
 use ricon::arm::{
     forward_kinematics, models::puma560, ArmData, ArmModel, Geometry, JointKind, Link,
 };
-use ricon::batch::{map_rows, PARALLEL_THRESHOLD};
-use ricon::spatial::{homogeneous, inverse, rpy, trans};
+use ricon::batch::PARALLEL_THRESHOLD;
+use ricon::spatial::{homogeneous, rpy, trans};
 
 fn theta_of(model: &ArmModel, q: &[f64; 6]) -> [f64; 6] {
     let mut t = *q;
@@ -258,26 +258,74 @@ fn parallel_batch_is_identical_to_serial() {
         let t = forward_kinematics(&puma, &mut data, &q).unwrap();
         poses.extend(t.transpose().iter());
     }
-    let solve = |d: &mut ArmData, x: &[f64], y: &mut [f64]| {
-        let t = Matrix4::from_row_slice(x);
-        for (k, s) in ik
-            .solve_all(&puma, d, &t, &IkOptions::default())?
-            .iter()
-            .enumerate()
-        {
-            y[6 * k..6 * k + 6].copy_from_slice(&s.q);
+    for config in [None, Some(Config::parse("rdf").unwrap())] {
+        let k = if config.is_some() { 1 } else { 8 };
+        let (mut q, mut ok, mut pe, mut re, mut ws, mut fc) = (
+            vec![0.0; 6 * n * k],
+            vec![false; n * k],
+            vec![0.0; n * k],
+            vec![0.0; n * k],
+            vec![false; n * k],
+            vec![0u8; n * k],
+        );
+        let out = IkBatch {
+            q: &mut q,
+            success: &mut ok,
+            position_error: &mut pe,
+            rotation_error: &mut re,
+            wrist_singular: &mut ws,
+            failure: &mut fc,
+        };
+        ik.solve_batch(&puma, &poses, config, &IkOptions::default(), out)
+            .unwrap();
+        for (row, pose) in poses.chunks(16).enumerate() {
+            let all = ik
+                .solve_all(
+                    &puma,
+                    &mut data,
+                    &Matrix4::from_row_slice(pose),
+                    &IkOptions::default(),
+                )
+                .unwrap();
+            let chosen: Vec<_> = match config {
+                Some(c) => vec![all[c.index()]],
+                None => all.to_vec(),
+            };
+            for (j, s) in chosen.iter().enumerate() {
+                let at = row * k + j;
+                assert!(q[6 * at..6 * at + 6]
+                    .iter()
+                    .zip(&s.q)
+                    .all(|(a, b)| a.to_bits() == b.to_bits()));
+                assert_eq!(pe[at].to_bits(), s.position_error.to_bits());
+                assert_eq!((ok[at], ws[at]), (s.success, s.wrist_singular));
+            }
         }
-        Ok(())
-    };
-    let mut parallel = vec![0.0; 48 * n];
-    map_rows(&poses, 16, &mut parallel, 48, || ArmData::new(&puma), solve).unwrap();
-    let mut serial = vec![0.0; 48 * n];
-    for (x, y) in poses.chunks(16).zip(serial.chunks_mut(48)) {
-        solve(&mut data, x, y).unwrap();
     }
-    assert!(parallel
-        .iter()
-        .zip(&serial)
-        .all(|(a, b)| a.to_bits() == b.to_bits()));
-    let _ = inverse(&Matrix4::identity());
+    // A bad pose is reported with its row.
+    poses[16 * 300 + 5] = f64::NAN;
+    let k = 8;
+    let (mut q, mut ok, mut pe, mut re, mut ws, mut fc) = (
+        vec![0.0; 6 * n * k],
+        vec![false; n * k],
+        vec![0.0; n * k],
+        vec![0.0; n * k],
+        vec![false; n * k],
+        vec![0u8; n * k],
+    );
+    let out = IkBatch {
+        q: &mut q,
+        success: &mut ok,
+        position_error: &mut pe,
+        rotation_error: &mut re,
+        wrist_singular: &mut ws,
+        failure: &mut fc,
+    };
+    let e = ik
+        .solve_batch(&puma, &poses, None, &IkOptions::default(), out)
+        .unwrap_err();
+    assert!(
+        e.to_string().starts_with("row 300: T: element 5 is NaN"),
+        "{e}"
+    );
 }

@@ -16,8 +16,14 @@ def configure_3d(ax: Axes, reach: float, title: str | None = None) -> None:
     """Equal-aspect axes of half-width ``reach`` (m) centred on the base, labelled in metres."""
     ax.set_xlim(-reach, reach)
     ax.set_ylim(-reach, reach)
-    ax.set_zlim(-reach * 0.5, reach * 1.5)
+    ax.set_zlim(-reach * 0.6, reach * 1.4)
     ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=20, azim=-55)
+    ticks = np.round(np.linspace(-reach, reach, 5)[1:-1], 2)
+    ax.set_xticks(ticks)
+    ax.set_yticks(ticks)
+    ax.set_zticks(np.round(np.linspace(-reach * 0.4, reach * 1.2, 3), 2))
+    ax.tick_params(labelsize=7)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
@@ -35,6 +41,9 @@ def arm_3d(
     """
     frames = robot.link_frames(np.asarray(q, dtype=float))
     origins = frames[:, :3, 3]
+    # A grey column below the base frame, so the arm reads as mounted.
+    base = origins[0]
+    ax.plot([base[0]] * 2, [base[1]] * 2, [base[2] - 0.4, base[2]], "-", color="0.6", lw=6)
     ax.plot(*origins.T, "-", color=color, lw=3, solid_capstyle="round")
     ax.plot(*origins[:-1].T, "o", color="k", ms=4)
     tool = frames[-1]

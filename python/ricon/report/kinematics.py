@@ -35,7 +35,7 @@ def named_configurations(ctx: Context, puma: ricon.ArmModel) -> Section:
         q = puma.configurations[name]
         ax = fig.add_subplot(1, len(names), i + 1, projection="3d")
         arm_3d(ax, puma, q)
-        configure_3d(ax, 0.9, name)
+        configure_3d(ax, 0.75, name)
         p = puma.forward_kinematics(q)[:3, 3]
         rows.append([name, *_deg(q), *[f"{v:.4f}" for v in p]])
     return Section(
@@ -59,7 +59,7 @@ def eight_branches(ctx: Context, puma: ricon.ArmModel) -> tuple[Section, str]:
     for i, s in enumerate(solutions):
         ax = fig.add_subplot(2, 4, i + 1, projection="3d")
         arm_3d(ax, puma, s.q, color=f"C{i}")
-        configure_3d(ax, 0.9, f"{s.config}  (l/r arm, u/d elbow, n/f wrist)")
+        configure_3d(ax, 0.75, s.config)
         rows.append([s.config, *_deg(s.q), f"{s.position_error:.1e}", f"{s.rotation_error:.1e}"])
     worst = max(max(s.position_error, s.rotation_error) for s in solutions)
     text = (

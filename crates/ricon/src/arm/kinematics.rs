@@ -61,16 +61,28 @@ fn dh_step(t: &Pose, f: &DhFactors, (s, c): (f64, f64)) -> Pose {
 }
 
 /// Fill `data` with every frame for joint values `q` (unchecked: `q` has `model.dof()` finite
-/// entries). The joint angles' sines and cosines are taken first, apart from the chain of
-/// products, so the processor overlaps them.
+/// entries).
 pub(crate) fn update_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
+    update_frames_from(model, data, q, 0);
+}
+
+/// Recompute the frames from link `start` on, keeping frames 0..=start from the last call (whose
+/// joints before `start` must equal those of `q`). The joint angles' sines and cosines are taken
+/// first, apart from the chain of products, so the processor overlaps them.
+pub(crate) fn update_frames_from(model: &ArmModel, data: &mut ArmData, q: &[f64], start: usize) {
     let links = model.compiled();
-    for ((sc, link), &qi) in data.sincos.iter_mut().zip(links).zip(q) {
+    for ((sc, link), &qi) in data.sincos[start..]
+        .iter_mut()
+        .zip(&links[start..])
+        .zip(&q[start..])
+    {
         *sc = (qi + link.offset).sin_cos();
     }
-    let mut t = *model.base_pose();
-    data.frames[0] = t;
-    for (i, link) in links.iter().enumerate() {
+    if start == 0 {
+        data.frames[0] = *model.base_pose();
+    }
+    let mut t = data.frames[start];
+    for (i, link) in links.iter().enumerate().skip(start) {
         let joint = match &link.pre {
             Some(pre) => t * pre,
             None => t,

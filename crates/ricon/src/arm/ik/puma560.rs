@@ -32,7 +32,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use nalgebra::{Complex, Matrix3, Matrix4, Vector3};
 
 use crate::arm::data::ArmData;
-use crate::arm::kinematics::update_frames;
+use crate::arm::kinematics::update_frames_from;
 use crate::arm::model::{ArmModel, Geometry, JointKind};
 use crate::error::{Error, Result};
 use crate::spatial::transform::ROTATION_TOLERANCE;
@@ -239,19 +239,14 @@ pub struct Puma560Ik {
     dims: Dimensions,
 }
 
-/// The angle in (−π, π]. The solver's angles are within a few turns, so subtracting turns is far
-/// cheaper than the floating-point remainder.
+/// The angle in (−π, π]. Whole turns are removed through an integer conversion rather than the
+/// floating-point remainder, which the compiler would evaluate on every call.
 fn wrap(angle: f64) -> f64 {
     const TURN: f64 = 2.0 * PI;
-    let mut a = if angle.abs() > 4.0 * PI {
-        angle % TURN
-    } else {
-        angle
-    };
-    while a > PI {
+    let mut a = angle - TURN * ((angle / TURN) as i64 as f64);
+    if a > PI {
         a -= TURN;
-    }
-    while a <= -PI {
+    } else if a <= -PI {
         a += TURN;
     }
     a
@@ -506,15 +501,19 @@ impl Puma560Ik {
                         continue;
                     }
                     let theta = [theta1, theta2, theta3, t4, t5, t6];
-                    out[config.index()] =
-                        self.finish(model, data, &target, theta, config, singular, options);
+                    // The flipped wrist shares joints 1–3 with the branch just checked.
+                    let reuse = if flip && only.is_none() { 3 } else { 0 };
+                    out[config.index()] = self.finish(
+                        model, data, &target, theta, config, singular, options, reuse,
+                    );
                 }
             }
         }
         Ok(out)
     }
 
-    /// Joint values from DH angles: offsets removed, wrapped, limits applied, residuals computed.
+    /// Joint values from DH angles: offsets removed, wrapped, limits applied, residuals computed
+    /// (by forward kinematics from link `reuse_links` on, the earlier frames being current).
     #[allow(clippy::too_many_arguments)]
     fn finish(
         &self,
@@ -525,6 +524,7 @@ impl Puma560Ik {
         config: Config,
         wrist_singular: bool,
         options: &IkOptions,
+        reuse_links: usize,
     ) -> IkSolution {
         let dims = &self.dims;
         let mut q = [0.0; 6];
@@ -549,7 +549,7 @@ impl Puma560Ik {
             }
         }
         let (position_error, rotation_error) = if options.residuals {
-            update_frames(model, data, &q);
+            update_frames_from(model, data, &q, reuse_links);
             pose_error(&data.tool, target)
         } else {
             (f64::NAN, f64::NAN)
