@@ -7,7 +7,7 @@ use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethod
 use pyo3::exceptions::PyAttributeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use ricon::arm::ik::{Config, IkBatch, IkOptions, IkSolution, Puma560Ik};
+use ricon::arm::ik::{Config, IkOptions, IkSolution, Puma560Ik};
 use ricon::arm::{
     self, Actuator, ArmData, ArmModel, Frame, Geometry, Inertial, JointKind, Link, SrGains,
 };
@@ -803,29 +803,15 @@ impl PyArmModel {
                 .into_any()),
             };
         };
-        let k = if config.is_some() { 1 } else { 8 };
-        let (mut q, mut success, mut pe, mut re, mut ws, mut fc) = (
-            vec![0.0; 6 * n * k],
-            vec![false; n * k],
-            vec![0.0; n * k],
-            vec![0.0; n * k],
-            vec![false; n * k],
-            vec![0u8; n * k],
-        );
         let poses = ta.as_slice()?;
-        py.detach(|| {
-            let out = IkBatch {
-                q: &mut q,
-                success: &mut success,
-                position_error: &mut pe,
-                rotation_error: &mut re,
-                wrist_singular: &mut ws,
-                failure: &mut fc,
-            };
-            ik.solve_batch(&self.model, poses, config, options, out)
-        })
-        .py_err()?;
-        let dims: Vec<usize> = if k == 1 { vec![n] } else { vec![n, 8] };
+        let res = py
+            .detach(|| ik.solve_batch(&self.model, poses, config, options))
+            .py_err()?;
+        let dims: Vec<usize> = if res.branches == 1 {
+            vec![n]
+        } else {
+            vec![n, 8]
+        };
         let qdims: Vec<usize> = dims.iter().copied().chain([6]).collect();
         let labels: Py<PyAny> = match config {
             Some(c) => c.label().into_pyobject(py)?.into_any().unbind(),
@@ -833,33 +819,26 @@ impl PyArmModel {
                 .into_any()
                 .unbind(),
         };
+        // The result vectors move into numpy without a copy.
+        fn array<T: numpy::Element>(
+            py: Python<'_>,
+            v: Vec<T>,
+            dims: &[usize],
+        ) -> PyResult<Py<PyAny>> {
+            Ok(PyArray1::from_vec(py, v)
+                .reshape(dims.to_vec())?
+                .into_any()
+                .unbind())
+        }
         let sol = PyIkSolution {
-            q: PyArray1::from_vec(py, q)
-                .reshape(qdims)?
-                .into_any()
-                .unbind(),
-            success: PyArray1::from_vec(py, success)
-                .reshape(dims.clone())?
-                .into_any()
-                .unbind(),
-            position_error: PyArray1::from_vec(py, pe)
-                .reshape(dims.clone())?
-                .into_any()
-                .unbind(),
-            rotation_error: PyArray1::from_vec(py, re)
-                .reshape(dims.clone())?
-                .into_any()
-                .unbind(),
-            wrist_singular: PyArray1::from_vec(py, ws)
-                .reshape(dims.clone())?
-                .into_any()
-                .unbind(),
+            q: array(py, res.q, &qdims)?,
+            success: array(py, res.success, &dims)?,
+            position_error: array(py, res.position_error, &dims)?,
+            rotation_error: array(py, res.rotation_error, &dims)?,
+            wrist_singular: array(py, res.wrist_singular, &dims)?,
             config: labels,
             reason: py.None(),
-            failure_code: PyArray1::from_vec(py, fc)
-                .reshape(dims)?
-                .into_any()
-                .unbind(),
+            failure_code: array(py, res.failure, &dims)?,
         };
         Ok(Bound::new(py, sol)?.into_any())
     }

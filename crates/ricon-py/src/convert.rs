@@ -10,6 +10,14 @@ use ricon::error::ShapeText;
 
 use crate::errors::{raise, IntoPy};
 
+/// The Python type name of `obj`, for error messages.
+fn type_name(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_default()
+}
+
 /// `obj` as a C-contiguous float64 array, converting (copying) only when it is not one already.
 pub fn input<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
     if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
@@ -27,12 +35,10 @@ pub fn input<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArr
         .getattr("asarray")?
         .call((obj,), Some(&kwargs))
         .map_err(|_| {
-            let got = obj
-                .get_type()
-                .name()
-                .map(|n| n.to_string())
-                .unwrap_or_default();
-            PyTypeError::new_err(format!("{name}: expected an array of numbers, got {got}"))
+            PyTypeError::new_err(format!(
+                "{name}: expected an array of numbers, got {}",
+                type_name(obj)
+            ))
         })?;
     Ok(converted.cast_into::<PyArrayDyn<f64>>()?.readonly())
 }
@@ -40,12 +46,7 @@ pub fn input<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArr
 /// A scalar argument as f64, with a typed error naming it.
 pub fn scalar(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
     let value: f64 = obj.extract().map_err(|_| {
-        let got = obj
-            .get_type()
-            .name()
-            .map(|n| n.to_string())
-            .unwrap_or_default();
-        PyTypeError::new_err(format!("{name}: expected a number, got {got}"))
+        PyTypeError::new_err(format!("{name}: expected a number, got {}", type_name(obj)))
     })?;
     if !value.is_finite() {
         return Err(raise(

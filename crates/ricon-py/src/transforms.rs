@@ -216,26 +216,70 @@ fn rot<'py>(
     )
 }
 
-/// Packed equivalent angle and axis (θ, kx, ky, kz) of rotations (3, 3) or transforms (4, 4).
-#[pyfunction]
-fn _angle_axis<'py>(py: Python<'py>, t: &Bound<'py, PyAny>) -> Out<'py> {
+/// Apply `f` to rotation items (3, 3) or transform items (4, 4), validated, giving `width`
+/// numbers per item.
+fn from_rotation<'py, F>(py: Python<'py>, t: &Bound<'py, PyAny>, width: usize, f: F) -> Out<'py>
+where
+    F: Fn(&Matrix3<f64>, &mut [f64]) + Sync + Send,
+{
     let item = rotation_item(t, "T")?;
     map_items(
         py,
         t,
         "T",
         item,
-        &[4],
+        &[width],
         None,
         None,
         || (),
         |_, x, y| {
-            let (theta, k) = spatial::angle_axis(&rotation_of(x, "T")?);
-            y[0] = theta;
-            put3(&k, &mut y[1..]);
+            f(&rotation_of(x, "T")?, y);
             Ok(())
         },
     )
+}
+
+/// The (4, 4) rotations `f(a, b, c)` of three angles given as numbers or as items (…, 3).
+fn from_angles<'py>(
+    py: Python<'py>,
+    args: (
+        &Bound<'py, PyAny>,
+        Option<&Bound<'py, PyAny>>,
+        Option<&Bound<'py, PyAny>>,
+    ),
+    names: [&str; 3],
+    out: Option<&Bound<'py, PyAny>>,
+    f: fn(f64, f64, f64) -> Matrix3<f64>,
+) -> Out<'py> {
+    let a = pack3(py, args.0, args.1, args.2, names)?;
+    map_items(
+        py,
+        &a,
+        "angles",
+        &[3],
+        &[4, 4],
+        out,
+        None,
+        || (),
+        |_, a, t| {
+            finite(a, "angles")?;
+            put4(
+                &spatial::homogeneous(&f(a[0], a[1], a[2]), &Vector3::zeros()),
+                t,
+            );
+            Ok(())
+        },
+    )
+}
+
+/// Packed equivalent angle and axis (θ, kx, ky, kz) of rotations (3, 3) or transforms (4, 4).
+#[pyfunction]
+fn _angle_axis<'py>(py: Python<'py>, t: &Bound<'py, PyAny>) -> Out<'py> {
+    from_rotation(py, t, 4, |r, y| {
+        let (theta, k) = spatial::angle_axis(r);
+        y[0] = theta;
+        put3(&k, &mut y[1..]);
+    })
 }
 
 /// Euler(φ, θ, ψ) = Rot(z, φ)·Rot(y, θ)·Rot(z, ψ) as (4, 4); three numbers or angles (N, 3).
@@ -248,46 +292,22 @@ fn euler_zyz<'py>(
     psi: Option<&Bound<'py, PyAny>>,
     out: Option<&Bound<'py, PyAny>>,
 ) -> Out<'py> {
-    let a = pack3(py, phi, theta, psi, ["phi", "theta", "psi"])?;
-    map_items(
+    from_angles(
         py,
-        &a,
-        "angles",
-        &[3],
-        &[4, 4],
+        (phi, theta, psi),
+        ["phi", "theta", "psi"],
         out,
-        None,
-        || (),
-        |_, a, t| {
-            finite(a, "angles")?;
-            put4(
-                &spatial::homogeneous(&spatial::euler_zyz(a[0], a[1], a[2]), &Vector3::zeros()),
-                t,
-            );
-            Ok(())
-        },
+        spatial::euler_zyz,
     )
 }
 
 /// ZYZ Euler angles (φ, θ, ψ), θ ∈ [0, π]; φ = 0 at the singular θ = 0, π.
 #[pyfunction]
 fn to_euler_zyz<'py>(py: Python<'py>, t: &Bound<'py, PyAny>) -> Out<'py> {
-    let item = rotation_item(t, "T")?;
-    map_items(
-        py,
-        t,
-        "T",
-        item,
-        &[3],
-        None,
-        None,
-        || (),
-        |_, x, y| {
-            let (a, b, c) = spatial::to_euler_zyz(&rotation_of(x, "T")?);
-            y.copy_from_slice(&[a, b, c]);
-            Ok(())
-        },
-    )
+    from_rotation(py, t, 3, |r, y| {
+        let (a, b, c) = spatial::to_euler_zyz(r);
+        y.copy_from_slice(&[a, b, c]);
+    })
 }
 
 /// RPY(roll, pitch, yaw) = Rot(z, yaw)·Rot(y, pitch)·Rot(x, roll) as (4, 4).
@@ -300,66 +320,30 @@ fn rpy<'py>(
     yaw: Option<&Bound<'py, PyAny>>,
     out: Option<&Bound<'py, PyAny>>,
 ) -> Out<'py> {
-    let a = pack3(py, roll, pitch, yaw, ["roll", "pitch", "yaw"])?;
-    map_items(
+    from_angles(
         py,
-        &a,
-        "angles",
-        &[3],
-        &[4, 4],
+        (roll, pitch, yaw),
+        ["roll", "pitch", "yaw"],
         out,
-        None,
-        || (),
-        |_, a, t| {
-            finite(a, "angles")?;
-            put4(
-                &spatial::homogeneous(&spatial::rpy(a[0], a[1], a[2]), &Vector3::zeros()),
-                t,
-            );
-            Ok(())
-        },
+        spatial::rpy,
     )
 }
 
 /// (roll, pitch, yaw) with pitch ∈ [−π/2, π/2]; yaw = 0 at gimbal lock.
 #[pyfunction]
 fn to_rpy<'py>(py: Python<'py>, t: &Bound<'py, PyAny>) -> Out<'py> {
-    let item = rotation_item(t, "T")?;
-    map_items(
-        py,
-        t,
-        "T",
-        item,
-        &[3],
-        None,
-        None,
-        || (),
-        |_, x, y| {
-            let (r, p, w) = spatial::to_rpy(&rotation_of(x, "T")?);
-            y.copy_from_slice(&[r, p, w]);
-            Ok(())
-        },
-    )
+    from_rotation(py, t, 3, |r, y| {
+        let (a, b, c) = spatial::to_rpy(r);
+        y.copy_from_slice(&[a, b, c]);
+    })
 }
 
 /// Unit quaternion (w, x, y, z), w ≥ 0, of rotations or transforms.
 #[pyfunction]
 fn quaternion<'py>(py: Python<'py>, t: &Bound<'py, PyAny>) -> Out<'py> {
-    let item = rotation_item(t, "T")?;
-    map_items(
-        py,
-        t,
-        "T",
-        item,
-        &[4],
-        None,
-        None,
-        || (),
-        |_, x, y| {
-            y.copy_from_slice(&spatial::to_quaternion(&rotation_of(x, "T")?));
-            Ok(())
-        },
-    )
+    from_rotation(py, t, 4, |r, y| {
+        y.copy_from_slice(&spatial::to_quaternion(r))
+    })
 }
 
 /// The (4, 4) rotation of quaternions (w, x, y, z), normalised first.

@@ -4,7 +4,7 @@
 use std::time::Duration;
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use ricon::arm::ik::{IkBatch, IkOptions, Puma560Ik};
+use ricon::arm::ik::{IkOptions, Puma560Ik};
 use ricon::arm::{
     forward_kinematics, jacobian, jacobian_dot_qdot, jacobian_paul, models::puma560, ArmData, Frame,
 };
@@ -57,27 +57,8 @@ fn kinematics(c: &mut Criterion) {
             t.transpose().iter().copied().collect::<Vec<_>>()
         })
         .collect();
-    let (mut qo, mut ok, mut pe, mut re, mut ws, mut fc) = (
-        vec![0.0; 48 * n],
-        vec![false; 8 * n],
-        vec![0.0; 8 * n],
-        vec![0.0; 8 * n],
-        vec![false; 8 * n],
-        vec![0u8; 8 * n],
-    );
     c.bench_function("ik_all_branches_batch_10k_parallel", |b| {
-        b.iter(|| {
-            let out = IkBatch {
-                q: &mut qo,
-                success: &mut ok,
-                position_error: &mut pe,
-                rotation_error: &mut re,
-                wrist_singular: &mut ws,
-                failure: &mut fc,
-            };
-            ik.solve_batch(&puma, &poses, None, &solve_only, out)
-                .unwrap()
-        })
+        b.iter(|| ik.solve_batch(&puma, &poses, None, &solve_only).unwrap())
     });
 }
 

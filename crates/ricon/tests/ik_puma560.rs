@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{Matrix4, Vector3};
 use rand::Rng;
-use ricon::arm::ik::{Config, Failure, IkBatch, IkOptions, Puma560Ik};
+use ricon::arm::ik::{Config, Failure, IkOptions, Puma560Ik};
 use ricon::arm::{
     forward_kinematics, models::puma560, ArmData, ArmModel, Geometry, JointKind, Link,
 };
@@ -259,33 +259,15 @@ fn parallel_batch_is_identical_to_serial() {
         poses.extend(t.transpose().iter());
     }
     for config in [None, Some(Config::parse("rdf").unwrap())] {
-        let k = if config.is_some() { 1 } else { 8 };
-        let (mut q, mut ok, mut pe, mut re, mut ws, mut fc) = (
-            vec![0.0; 6 * n * k],
-            vec![false; n * k],
-            vec![0.0; n * k],
-            vec![0.0; n * k],
-            vec![false; n * k],
-            vec![0u8; n * k],
-        );
-        let out = IkBatch {
-            q: &mut q,
-            success: &mut ok,
-            position_error: &mut pe,
-            rotation_error: &mut re,
-            wrist_singular: &mut ws,
-            failure: &mut fc,
-        };
-        ik.solve_batch(&puma, &poses, config, &IkOptions::default(), out)
+        let res = ik
+            .solve_batch(&puma, &poses, config, &IkOptions::default())
             .unwrap();
+        let k = res.branches;
+        assert_eq!(k, if config.is_some() { 1 } else { 8 });
         for (row, pose) in poses.chunks(16).enumerate() {
+            let t = Matrix4::from_row_slice(pose);
             let all = ik
-                .solve_all(
-                    &puma,
-                    &mut data,
-                    &Matrix4::from_row_slice(pose),
-                    &IkOptions::default(),
-                )
+                .solve_all(&puma, &mut data, &t, &IkOptions::default())
                 .unwrap();
             let chosen: Vec<_> = match config {
                 Some(c) => vec![all[c.index()]],
@@ -293,36 +275,20 @@ fn parallel_batch_is_identical_to_serial() {
             };
             for (j, s) in chosen.iter().enumerate() {
                 let at = row * k + j;
-                assert!(q[6 * at..6 * at + 6]
-                    .iter()
-                    .zip(&s.q)
-                    .all(|(a, b)| a.to_bits() == b.to_bits()));
-                assert_eq!(pe[at].to_bits(), s.position_error.to_bits());
-                assert_eq!((ok[at], ws[at]), (s.success, s.wrist_singular));
+                let q = &res.q[6 * at..6 * at + 6];
+                assert!(q.iter().zip(&s.q).all(|(a, b)| a.to_bits() == b.to_bits()));
+                assert_eq!(res.position_error[at].to_bits(), s.position_error.to_bits());
+                assert_eq!(
+                    (res.success[at], res.wrist_singular[at]),
+                    (s.success, s.wrist_singular)
+                );
             }
         }
     }
     // A bad pose is reported with its row.
     poses[16 * 300 + 5] = f64::NAN;
-    let k = 8;
-    let (mut q, mut ok, mut pe, mut re, mut ws, mut fc) = (
-        vec![0.0; 6 * n * k],
-        vec![false; n * k],
-        vec![0.0; n * k],
-        vec![0.0; n * k],
-        vec![false; n * k],
-        vec![0u8; n * k],
-    );
-    let out = IkBatch {
-        q: &mut q,
-        success: &mut ok,
-        position_error: &mut pe,
-        rotation_error: &mut re,
-        wrist_singular: &mut ws,
-        failure: &mut fc,
-    };
     let e = ik
-        .solve_batch(&puma, &poses, None, &IkOptions::default(), out)
+        .solve_batch(&puma, &poses, None, &IkOptions::default())
         .unwrap_err();
     assert!(
         e.to_string().starts_with("row 300: T: element 5 is NaN"),

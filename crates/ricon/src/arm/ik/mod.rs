@@ -2,4 +2,4 @@
 
 pub mod puma560;
 
-pub use puma560::{pose_error, Config, Failure, IkBatch, IkOptions, IkSolution, Puma560Ik};
+pub use puma560::{pose_error, Config, Failure, IkOptions, IkResults, IkSolution, Puma560Ik};

@@ -566,6 +566,21 @@ impl Puma560Ik {
     }
 }
 
+/// Results of a batch solve, one entry per pose and branch (row-major, branches inner).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IkResults {
+    /// Branches per pose: 8, or 1 when one configuration was asked for.
+    pub branches: usize,
+    /// Joint values, 6 per entry.
+    pub q: Vec<f64>,
+    pub success: Vec<bool>,
+    pub position_error: Vec<f64>,
+    pub rotation_error: Vec<f64>,
+    pub wrist_singular: Vec<bool>,
+    /// [`Failure::code`], 0 on success.
+    pub failure: Vec<u8>,
+}
+
 /// One pose's input and output slices in a batch solve.
 type BatchRow<'a> = (
     &'a [f64],
@@ -577,58 +592,49 @@ type BatchRow<'a> = (
     &'a mut [u8],
 );
 
-/// Output buffers of a batch solve, one entry per pose and branch (row-major, branches inner).
-pub struct IkBatch<'a> {
-    /// Joint values, 6 per branch.
-    pub q: &'a mut [f64],
-    pub success: &'a mut [bool],
-    pub position_error: &'a mut [f64],
-    pub rotation_error: &'a mut [f64],
-    pub wrist_singular: &'a mut [bool],
-    /// [`Failure::code`], 0 on success.
-    pub failure: &'a mut [u8],
-}
-
 impl Puma560Ik {
     /// Solve N poses (`poses`: N row-major 4×4 transforms) for every branch (`config` = `None`, 8
     /// results per pose) or one, in parallel over all cores above the batch threshold. The results
-    /// are bit-for-bit those of [`Puma560Ik::solve_all`] pose by pose.
+    /// are bit-for-bit those of [`Puma560Ik::solve_all`] pose by pose; an invalid pose is reported
+    /// with its row.
     pub fn solve_batch(
         &self,
         model: &ArmModel,
         poses: &[f64],
         config: Option<Config>,
         options: &IkOptions,
-        out: IkBatch<'_>,
-    ) -> Result<()> {
+    ) -> Result<IkResults> {
         use rayon::prelude::*;
         let n = poses.len() / 16;
-        let k = if config.is_some() { 1 } else { 8 };
-        let sizes = [
-            out.q.len() / 6,
-            out.success.len(),
-            out.position_error.len(),
-            out.rotation_error.len(),
-            out.wrist_singular.len(),
-            out.failure.len(),
-        ];
-        if poses.len() != 16 * n || out.q.len() != 6 * n * k || sizes.iter().any(|&s| s != n * k) {
+        if poses.len() != 16 * n {
             return Err(Error::Shape {
-                arg: "out",
-                expected: format!("buffers for {n} poses × {k} branches"),
-                got: format!("{sizes:?}"),
+                arg: "T",
+                expected: "N row-major 4×4 transforms".into(),
+                got: format!("{} values", poses.len()),
             });
         }
+        let k = if config.is_some() { 1 } else { 8 };
+        let mut out = IkResults {
+            branches: k,
+            q: vec![0.0; 6 * n * k],
+            success: vec![false; n * k],
+            position_error: vec![0.0; n * k],
+            rotation_error: vec![0.0; n * k],
+            wrist_singular: vec![false; n * k],
+            failure: vec![0; n * k],
+        };
         let solve_one = |data: &mut ArmData,
                          (row, (t, q, ok, pe, re, ws, fc)): (usize, BatchRow<'_>)|
          -> Result<()> {
             let t = Matrix4::from_row_slice(t);
-            let all = self
-                .solve_all(model, data, &t, options)
-                .map_err(|e| Error::Row {
-                    row,
-                    source: Box::new(e),
-                })?;
+            let all = match config {
+                Some(c) => self.solve_branches(model, data, &t, Some(c), options),
+                None => self.solve_all(model, data, &t, options),
+            }
+            .map_err(|e| Error::Row {
+                row,
+                source: Box::new(e),
+            })?;
             let chosen = match config {
                 Some(c) => std::slice::from_ref(&all[c.index()]),
                 None => &all[..],
@@ -662,7 +668,7 @@ impl Puma560Ik {
                 |data, item| solve_one(data, item).err(),
             )
             .find_map_first(|e| e);
-        first_error.map_or(Ok(()), Err)
+        first_error.map_or(Ok(out), Err)
     }
 }
 
