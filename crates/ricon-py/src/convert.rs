@@ -131,6 +131,35 @@ where
     I: Fn() -> D + Sync + Send,
     F: Fn(&mut D, &[f64], &mut [f64]) -> ricon::Result<()> + Sync + Send,
 {
+    const SMALL: usize = 16;
+    let width: usize = item.iter().product();
+    let one = x
+        .cast::<PyArrayDyn<f64>>()
+        .ok()
+        .filter(|a| width <= SMALL && a.shape() == item && a.is_c_contiguous());
+    if let Some(a) = one {
+        // One small item, already float64 and contiguous: copy it out at once instead of
+        // registering a numpy borrow, which costs more than the kinematics of one configuration.
+        let mut buf = [0.0; SMALL];
+        // SAFETY: the GIL is held for the whole copy, so no Python code can resize or free the
+        // array; the slice is dropped before anything else runs. The only concurrent writer could
+        // be one of ricon's own GIL-released batch calls filling an `out=` array that is this
+        // very input, which would at worst make this copy read a mix of old and new values.
+        buf[..width].copy_from_slice(unsafe { a.as_slice() }?);
+        let y = output(py, out, out_item)?;
+        let mut borrowed = out.map(|_| y.readwrite());
+        let ys = match borrowed.as_mut() {
+            Some(yw) => yw.as_slice_mut()?,
+            // SAFETY: `y` was created by `output` above and has not been shared with anyone.
+            None => unsafe { y.as_slice_mut()? },
+        };
+        match single {
+            Some(data) => f(data, &buf[..width], ys),
+            None => f(&mut init(), &buf[..width], ys),
+        }
+        .py_err()?;
+        return Ok(y);
+    }
     let xa = input(x, name)?;
     let batch = batch_of(name, xa.shape(), item)?;
     let mut dims: Vec<usize> = batch.into_iter().collect();
