@@ -137,15 +137,27 @@ where
         .cast::<PyArrayDyn<f64>>()
         .ok()
         .filter(|a| width <= SMALL && a.shape() == item && a.is_c_contiguous());
-    if let Some(a) = one {
-        // One small item, already float64 and contiguous: copy it out at once instead of
-        // registering a numpy borrow, which costs more than the kinematics of one configuration.
+    // A Python number where one scalar is expected needs no array at all.
+    let number = if item.is_empty() && one.is_none() {
+        x.extract::<f64>().ok()
+    } else {
+        None
+    };
+    if one.is_some() || number.is_some() {
         let mut buf = [0.0; SMALL];
-        // SAFETY: the GIL is held for the whole copy, so no Python code can resize or free the
-        // array; the slice is dropped before anything else runs. The only concurrent writer could
-        // be one of ricon's own GIL-released batch calls filling an `out=` array that is this
-        // very input, which would at worst make this copy read a mix of old and new values.
-        buf[..width].copy_from_slice(unsafe { a.as_slice() }?);
+        match (&one, number) {
+            // One small item, already float64 and contiguous: copy it out at once instead of
+            // registering a numpy borrow, which costs more than the kinematics of one
+            // configuration.
+            // SAFETY: the GIL is held for the whole copy, so no Python code can resize or free
+            // the array; the slice is dropped before anything else runs. The only concurrent
+            // writer could be one of ricon's own GIL-released batch calls filling an `out=`
+            // array that is this very input, which would at worst make this copy read a mix of
+            // old and new values.
+            (Some(a), _) => buf[..width].copy_from_slice(unsafe { a.as_slice() }?),
+            (None, Some(v)) => buf[0] = v,
+            (None, None) => unreachable!("one of the two is present"),
+        }
         let y = output(py, out, out_item)?;
         let mut borrowed = out.map(|_| y.readwrite());
         let ys = match borrowed.as_mut() {
