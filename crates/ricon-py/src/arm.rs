@@ -267,13 +267,14 @@ impl PyLink {
 pub struct PyArmModel {
     model: ArmModel,
     data: Mutex<ArmData>,
-    ik: Option<Puma560Ik>,
+    /// The closed-form solver, or why this arm has none.
+    ik: ricon::Result<Puma560Ik>,
 }
 
 impl PyArmModel {
     pub fn from_model(model: ArmModel) -> Self {
         let data = Mutex::new(ArmData::new(&model));
-        let ik = Puma560Ik::new(&model).ok();
+        let ik = Puma560Ik::new(&model);
         PyArmModel { model, data, ik }
     }
 
@@ -284,10 +285,7 @@ impl PyArmModel {
     fn closed_form(&self) -> PyResult<&Puma560Ik> {
         self.ik
             .as_ref()
-            .ok_or_else(|| match Puma560Ik::new(&self.model) {
-                Err(e) => crate::errors::to_py(e),
-                Ok(_) => unreachable!("the solver is built whenever the model fits"),
-            })
+            .map_err(|e| crate::errors::to_py(e.clone()))
     }
 
     fn ik_options(theta4_ref: f64, respect_limits: bool, residuals: bool) -> PyResult<IkOptions> {
@@ -474,7 +472,7 @@ impl PyArmModel {
     /// True when the closed-form (PUMA-type) inverse kinematics applies to this arm.
     #[getter]
     fn has_closed_form_ik(&self) -> bool {
-        self.ik.is_some()
+        self.ik.is_ok()
     }
 
     fn __str__(&self) -> String {

@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import html
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from ricon import __version__
 
@@ -34,19 +36,20 @@ class Context:
     """Where a chapter writes its figures, and the progress callback it reports steps to."""
 
     out: Path
-    step: object = None
+    step: Callable[[str], None] | None = None
 
-    def save(self, fig: object, name: str) -> str:
+    def save(self, fig: Any, name: str) -> str:
+        """Write the matplotlib figure ``fig`` as ``name`` in the report folder and close it."""
         import matplotlib.pyplot as plt
 
-        fig.savefig(self.out / name, dpi=110, bbox_inches="tight")  # type: ignore[attr-defined]
-        plt.close(fig)  # type: ignore[arg-type]
-        if callable(self.step):
+        fig.savefig(self.out / name, dpi=110, bbox_inches="tight")
+        plt.close(fig)
+        if self.step is not None:
             self.step(name)
         return name
 
 
-def _chapters() -> list:
+def _chapters() -> list[Any]:
     from ricon.report import kinematics
 
     return [kinematics]
