@@ -787,18 +787,20 @@ impl PyArmModel {
         let Some(n) = batch_of("T", ta.shape(), &[4, 4])? else {
             let pose = get4(ta.as_slice()?);
             let mut data = self.data.lock().expect("workspace lock");
-            let all = ik
-                .solve_all(&self.model, &mut data, &pose, options)
-                .py_err()?;
             return match config {
-                Some(c) => Ok(solution(py, &all[c.index()])?.into_any()),
-                None => Ok(PyList::new(
-                    py,
-                    all.iter()
-                        .map(|s| solution(py, s))
-                        .collect::<PyResult<Vec<_>>>()?,
-                )?
-                .into_any()),
+                Some(c) => {
+                    let s = ik
+                        .solve(&self.model, &mut data, &pose, c, options)
+                        .py_err()?;
+                    Ok(solution(py, &s)?.into_any())
+                }
+                None => {
+                    let all = ik
+                        .solve_all(&self.model, &mut data, &pose, options)
+                        .py_err()?;
+                    let list: PyResult<Vec<_>> = all.iter().map(|s| solution(py, s)).collect();
+                    Ok(PyList::new(py, list?)?.into_any())
+                }
             };
         };
         let poses = ta.as_slice()?;

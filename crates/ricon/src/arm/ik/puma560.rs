@@ -207,8 +207,9 @@ pub struct Dimensions {
     beta: f64,
     offsets: [f64; 6],
     limits: [(f64, f64); 6],
-    base_inv: Pose,
-    tool_inv: Pose,
+    /// Inverses of the base and tool transforms, `None` when they are the identity.
+    base_inv: Option<Pose>,
+    tool_inv: Option<Pose>,
 }
 
 /// Options of a solve.
@@ -239,17 +240,34 @@ pub struct Puma560Ik {
     dims: Dimensions,
 }
 
-/// The angle in (−π, π]. Whole turns are removed through an integer conversion rather than the
-/// floating-point remainder, which the compiler would evaluate on every call.
+/// The angle in (−π, π]. The solver's angles lie within two turns of zero, so one or two
+/// additions of a turn suffice; larger ones (from large joint offsets) take the cold path.
 fn wrap(angle: f64) -> f64 {
     const TURN: f64 = 2.0 * PI;
-    let mut a = angle - TURN * ((angle / TURN) as i64 as f64);
-    if a > PI {
+    if angle.abs() > 2.0 * TURN {
+        return wrap_far(angle);
+    }
+    let mut a = angle;
+    while a > PI {
         a -= TURN;
-    } else if a <= -PI {
+    }
+    while a <= -PI {
         a += TURN;
     }
     a
+}
+
+/// `wrap` for angles more than two turns out. A function of its own so its division is not
+/// evaluated speculatively on the common path.
+#[cold]
+#[inline(never)]
+fn wrap_far(angle: f64) -> f64 {
+    const TURN: f64 = 2.0 * PI;
+    wrap(angle - TURN * ((angle / TURN) as i64 as f64))
+}
+
+fn non_identity(p: Pose) -> Option<Pose> {
+    (p != Pose::identity()).then_some(p)
 }
 
 fn near(x: f64, y: f64) -> bool {
@@ -341,8 +359,8 @@ impl Puma560Ik {
                 beta: d[3].atan2(a[2]),
                 offsets,
                 limits,
-                base_inv: model.base_pose().inverse(),
-                tool_inv: model.tool_pose().inverse(),
+                base_inv: non_identity(model.base_pose().inverse()),
+                tool_inv: non_identity(model.tool_pose().inverse()),
             },
         })
     }
@@ -361,7 +379,11 @@ impl Puma560Ik {
         t: &Matrix4<f64>,
         options: &IkOptions,
     ) -> Result<[IkSolution; 8]> {
-        self.solve_branches(model, data, t, None, options)
+        let mut out = [UNSOLVED; 8];
+        self.solve_branches(model, data, t, None, options, |s| {
+            out[s.config.index()] = *s
+        })?;
+        Ok(out)
     }
 
     /// The branch `config` for the world pose `t` (the other seven are not computed).
@@ -373,12 +395,15 @@ impl Puma560Ik {
         config: Config,
         options: &IkOptions,
     ) -> Result<IkSolution> {
-        Ok(self.solve_branches(model, data, t, Some(config), options)?[config.index()])
+        let mut out = UNSOLVED;
+        self.solve_branches(model, data, t, Some(config), options, |s| out = *s)?;
+        Ok(out)
     }
 
     /// The task graph θ₁ → (θ₂, θ₃) → (θ₄, θ₅, θ₆) over every branch, or only `only`'s. Angles are
     /// carried as unit complex numbers e^{iθ} so each is composed by products, and only the
-    /// angles returned go through atan2.
+    /// angles returned go through atan2. Every branch asked for is passed to `emit` once, solved
+    /// or failed, in no particular order.
     fn solve_branches(
         &self,
         model: &ArmModel,
@@ -386,21 +411,24 @@ impl Puma560Ik {
         t: &Matrix4<f64>,
         only: Option<Config>,
         options: &IkOptions,
-    ) -> Result<[IkSolution; 8]> {
+        mut emit: impl FnMut(&IkSolution),
+    ) -> Result<()> {
         check_transform("T", t, ROTATION_TOLERANCE)?;
         let target = pose_from_matrix(t);
         let dims = &self.dims;
         // Pose of the wrist frame 6 in frame 0, with pedestal and flange offsets removed.
-        let mut w = dims.base_inv * target * dims.tool_inv;
+        let mut w = target;
+        if let Some(b) = &dims.base_inv {
+            w = b * w;
+        }
+        if let Some(t) = &dims.tool_inv {
+            w *= t;
+        }
         w.translation.vector -= w.rotation * Vector3::new(0.0, 0.0, dims.d6);
         w.translation.vector.z -= dims.d1;
         let p = w.translation.vector;
         let r06 = w.rotation.matrix();
 
-        let mut out = [UNSOLVED; 8];
-        for (k, c) in Config::ALL.iter().enumerate() {
-            out[k].config = *c;
-        }
         let wanted = |right: bool, up: Option<bool>| {
             only.is_none_or(|c| c.right == right && up.is_none_or(|u| c.up == u))
         };
@@ -412,7 +440,7 @@ impl Puma560Ik {
             if !wanted(right, None) {
                 continue;
             }
-            let arm = |c: &Config| c.right == right;
+            let arm = |c: &Config| c.right == right && only.is_none_or(|o| o == *c);
             // θ₁ from pₓ sinθ₁ − p_y cosθ₁ = d₃: θ₁ = φ + s (right) or φ + π − s (left).
             let ratio = dims.d3 / radius;
             let (theta1, e1) = if radius < 1e-12 && dims.d3.abs() < 1e-12 {
@@ -423,8 +451,8 @@ impl Puma560Ik {
                     (PI, Complex::new(-1.0, 0.0))
                 }
             } else if ratio.abs() > 1.0 + REACH_SLACK {
-                mark(
-                    &mut out,
+                fail(
+                    &mut emit,
                     arm,
                     Failure::InsideShoulderOffset {
                         radius,
@@ -452,8 +480,8 @@ impl Puma560Ik {
                 (reach2 - dims.a2 * dims.a2 - dims.l3 * dims.l3) / (2.0 * dims.a2 * dims.l3);
             if cos_gamma.abs() > 1.0 + REACH_SLACK {
                 let (min, max) = ((dims.a2 - dims.l3).abs(), dims.a2 + dims.l3);
-                mark(
-                    &mut out,
+                fail(
+                    &mut emit,
                     arm,
                     Failure::OutOfReach {
                         distance: reach2.sqrt(),
@@ -503,13 +531,13 @@ impl Puma560Ik {
                     let theta = [theta1, theta2, theta3, t4, t5, t6];
                     // The flipped wrist shares joints 1–3 with the branch just checked.
                     let reuse = if flip && only.is_none() { 3 } else { 0 };
-                    out[config.index()] = self.finish(
+                    emit(&self.finish(
                         model, data, &target, theta, config, singular, options, reuse,
-                    );
+                    ));
                 }
             }
         }
-        Ok(out)
+        Ok(())
     }
 
     /// Joint values from DH angles: offsets removed, wrapped, limits applied, residuals computed
@@ -627,26 +655,21 @@ impl Puma560Ik {
                          (row, (t, q, ok, pe, re, ws, fc)): (usize, BatchRow<'_>)|
          -> Result<()> {
             let t = Matrix4::from_row_slice(t);
-            let all = match config {
-                Some(c) => self.solve_branches(model, data, &t, Some(c), options),
-                None => self.solve_all(model, data, &t, options),
-            }
-            .map_err(|e| Error::Row {
-                row,
-                source: Box::new(e),
-            })?;
-            let chosen = match config {
-                Some(c) => std::slice::from_ref(&all[c.index()]),
-                None => &all[..],
-            };
-            for (j, s) in chosen.iter().enumerate() {
+            // Results go straight into this pose's slots: branch order, or slot 0 for one branch.
+            let slot = |c: &Config| if config.is_some() { 0 } else { c.index() };
+            self.solve_branches(model, data, &t, config, options, |s| {
+                let j = slot(&s.config);
                 q[6 * j..6 * j + 6].copy_from_slice(&s.q);
                 ok[j] = s.success;
                 pe[j] = s.position_error;
                 re[j] = s.rotation_error;
                 ws[j] = s.wrist_singular;
                 fc[j] = s.failure.map_or(0, |f| f.code());
-            }
+            })
+            .map_err(|e| Error::Row {
+                row,
+                source: Box::new(e),
+            })?;
             Ok(())
         };
         let chunks = (
@@ -682,10 +705,14 @@ fn unit(re: f64, im: f64) -> Complex<f64> {
     }
 }
 
-/// Mark every branch selected by `which` as failed.
-fn mark(out: &mut [IkSolution; 8], which: impl Fn(&Config) -> bool, failure: Failure) {
-    for sol in out.iter_mut().filter(|s| which(&s.config)) {
-        sol.failure = Some(failure);
+/// Emit every branch selected by `which` as failed.
+fn fail(emit: &mut impl FnMut(&IkSolution), which: impl Fn(&Config) -> bool, failure: Failure) {
+    for config in Config::ALL.into_iter().filter(|c| which(c)) {
+        emit(&IkSolution {
+            config,
+            failure: Some(failure),
+            ..UNSOLVED
+        });
     }
 }
 
