@@ -37,12 +37,13 @@ impl ArmData {
         }
     }
 
-    /// Frames 0..=n from the last forward-kinematics call.
+    /// Frames 0..=n from the last call that computes them all (`link_frames`, the Jacobians, the
+    /// IK residuals); `forward_kinematics` computes only the tool pose.
     pub fn frames(&self) -> &[Pose] {
         &self.frames
     }
 
-    /// Tool pose from the last forward-kinematics call.
+    /// Tool pose from the last call that filled the frames.
     pub fn tool(&self) -> &Pose {
         &self.tool
     }

@@ -67,9 +67,16 @@ pub(crate) fn update_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
 }
 
 /// Recompute the frames from link `start` on, keeping frames 0..=start from the last call (whose
-/// joints before `start` must equal those of `q`). The joint angles' sines and cosines are taken
-/// first, apart from the chain of products, so the processor overlaps them.
+/// joints before `start` must equal those of `q`).
 pub(crate) fn update_frames_from(model: &ArmModel, data: &mut ArmData, q: &[f64], start: usize) {
+    data.tool = chain::<true>(model, data, q, start);
+}
+
+/// The product base·A₁⋯Aₙ·tool from link `start` on (from the base when `start` is 0), storing
+/// every joint and link frame in `data` when `STORE`; returns the tool pose. The joint angles'
+/// sines and cosines are taken first, apart from the chain of products, so the processor
+/// overlaps them.
+fn chain<const STORE: bool>(model: &ArmModel, data: &mut ArmData, q: &[f64], start: usize) -> Pose {
     let links = model.compiled();
     for ((sc, link), &qi) in data.sincos[start..]
         .iter_mut()
@@ -78,30 +85,35 @@ pub(crate) fn update_frames_from(model: &ArmModel, data: &mut ArmData, q: &[f64]
     {
         *sc = (qi + link.offset).sin_cos();
     }
-    if start == 0 {
-        data.frames[0] = *model.base_pose();
+    let mut t = if start == 0 {
+        *model.base_pose()
+    } else {
+        data.frames[start]
+    };
+    if STORE && start == 0 {
+        data.frames[0] = t;
     }
-    let mut t = data.frames[start];
     for (i, link) in links.iter().enumerate().skip(start) {
         let joint = match &link.pre {
             Some(pre) => t * pre,
             None => t,
         };
-        data.joints[i] = joint;
         t = match (&link.dh, link.kind) {
             (Some(f), JointKind::Revolute) => dh_step(&joint, f, data.sincos[i]),
             _ => joint * joint_motion(link, q[i]),
         };
-        data.frames[i + 1] = t;
+        if STORE {
+            data.joints[i] = joint;
+            data.frames[i + 1] = t;
+        }
     }
-    data.tool = t * model.tool_pose();
+    t * model.tool_pose()
 }
 
 /// World pose of the tool, base·⁰Tₙ·tool, as a homogeneous transform. `q` has one value per joint.
 pub fn forward_kinematics(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Result<Matrix4<f64>> {
     check_vector("q", q, model.dof())?;
-    update_frames(model, data, q);
-    Ok(data.tool.to_homogeneous())
+    Ok(chain::<false>(model, data, q, 0).to_homogeneous())
 }
 
 /// World poses of frames 0..=n followed by the tool frame (n + 2 transforms).
