@@ -190,6 +190,8 @@ def time_single(puma, model, data, dh, ets, q: np.ndarray) -> list:
     t_jac = best_time(lambda: puma.jacobian(q))
     t_jac_out = best_time(lambda: puma.jacobian(q, out=out6))
     t_pin_fk = best_time(lambda: pin.forwardKinematics(model, data, q))
+    # Like for like: the pose as a (4, 4) array, which is what ricon's call returns.
+    t_pin_pose = best_time(lambda: pin_fk(model, data, q))
     t_pin_jac = best_time(lambda: pin_jacobian(model, data, q))
     t_ets_fk = best_time(lambda: ets.fkine(q))
     t_ets_jac = best_time(lambda: ets.jacob0(q))
@@ -199,6 +201,7 @@ def time_single(puma, model, data, dh, ets, q: np.ndarray) -> list:
     for op, t in (("FK, one q", t_fk), ("FK, one q, out=", t_fk_out)):
         rows += [
             (op, t, "pinocchio forwardKinematics", t_pin_fk),
+            (op, t, "pinocchio FK + oMi[6].homogeneous", t_pin_pose),
             (op, t, "RTB ets.fkine", t_ets_fk),
             (op, t, "RTB DH fkine", t_dh_fk),
         ]
