@@ -1,6 +1,6 @@
 //! The workspace of the arm algorithms, sized once from a model.
 
-use nalgebra::{Dyn, Matrix6xX, OMatrix, U6};
+use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, Vector6, U6};
 
 use super::model::ArmModel;
 use crate::spatial::Pose;
@@ -21,6 +21,15 @@ pub struct ArmData {
     pub(crate) jacobian: Matrix6xX<f64>,
     /// n×6 result of the singularity-robust inverse.
     pub(crate) inverse: OMatrix<f64, Dyn, U6>,
+    /// Angular velocity and acceleration of each link and linear acceleration of its frame origin
+    /// (world frame), from the forward pass of the Newton–Euler recursion.
+    pub(crate) omega: Vec<Vector3<f64>>,
+    pub(crate) alpha: Vec<Vector3<f64>>,
+    pub(crate) acc: Vec<Vector3<f64>>,
+    /// Spatial axis of each joint about the world origin, for the mass matrix.
+    pub(crate) axes: Vec<Vector6<f64>>,
+    /// n zeros, standing for q̇ = q̈ = 0.
+    pub(crate) zeros: Vec<f64>,
 }
 
 impl ArmData {
@@ -34,6 +43,11 @@ impl ArmData {
             sincos: vec![(0.0, 1.0); n],
             jacobian: Matrix6xX::zeros(n),
             inverse: OMatrix::<f64, Dyn, U6>::zeros(n),
+            omega: vec![Vector3::zeros(); n],
+            alpha: vec![Vector3::zeros(); n],
+            acc: vec![Vector3::zeros(); n],
+            axes: vec![Vector6::zeros(); n],
+            zeros: vec![0.0; n],
         }
     }
 

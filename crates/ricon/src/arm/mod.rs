@@ -1,6 +1,7 @@
 //! Serial manipulators: the model, forward kinematics, Jacobians and inverse kinematics.
 
 pub mod data;
+pub mod dynamics;
 pub mod ik;
 pub mod jacobian;
 pub mod kinematics;

@@ -204,7 +204,7 @@ pub struct ArmModel {
     compiled: Vec<CompiledLink>,
     base: Pose,
     tool: Pose,
-    /// Gravity acceleration in the base frame (m/s²), used by the dynamics.
+    /// Gravity acceleration in the world frame, the frame the base transform is given in (m/s²).
     pub gravity: Vector3<f64>,
     /// Named joint configurations such as the PUMA's qz, qr, qs, qn.
     configurations: Vec<(String, Vec<f64>)>,

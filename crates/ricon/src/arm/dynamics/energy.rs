@@ -1,0 +1,49 @@
+//! Kinetic and potential energy of the rigid arm, from link velocities (not from M(q)).
+
+use nalgebra::Vector3;
+
+use crate::arm::data::ArmData;
+use crate::arm::dynamics::world_inertia;
+use crate::arm::kinematics::update_frames;
+use crate::arm::model::{ArmModel, JointKind};
+use crate::error::{check_vector, Result};
+
+/// T = Σ ½(mᵢ|v_cᵢ|² + ωᵢᵀIᵢωᵢ), with each link's angular velocity and the velocity of its centre
+/// of mass propagated along the chain.
+pub fn kinetic_energy(model: &ArmModel, data: &mut ArmData, q: &[f64], qd: &[f64]) -> Result<f64> {
+    check_vector("q", q, model.dof())?;
+    check_vector("qd", qd, model.dof())?;
+    update_frames(model, data, q);
+    let mut omega = Vector3::zeros();
+    // Velocity of the body point at the world origin: the spatial-velocity form keeps the
+    // propagation to one cross product per joint.
+    let mut v0 = Vector3::zeros();
+    let mut energy = 0.0;
+    for (i, link) in model.compiled().iter().enumerate() {
+        let joint = &data.joints[i];
+        let z: Vector3<f64> = joint.rotation.matrix().column(2).into();
+        match link.kind {
+            JointKind::Revolute => {
+                omega += z * qd[i];
+                v0 += joint.translation.vector.cross(&z) * qd[i];
+            }
+            JointKind::Prismatic => v0 += z * qd[i],
+        }
+        let (m, c, inertia) = world_inertia(model, data, i);
+        let vc = v0 + omega.cross(&c);
+        energy += 0.5 * (m * vc.norm_squared() + omega.dot(&(inertia * omega)));
+    }
+    Ok(energy)
+}
+
+/// V = −Σ mᵢ g·cᵢ, zero with every centre of mass at the world origin.
+pub fn potential_energy(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Result<f64> {
+    check_vector("q", q, model.dof())?;
+    update_frames(model, data, q);
+    Ok((0..model.dof())
+        .map(|i| {
+            let (m, c, _) = world_inertia(model, data, i);
+            -m * model.gravity.dot(&c)
+        })
+        .sum())
+}

@@ -1,0 +1,32 @@
+//! Rigid-body dynamics of serial arms (SCOPE 4.2–4.4), in the world frame.
+//!
+//! Every algorithm works from the frames of forward kinematics: for link i its joint axis zᵢ
+//! through the point jᵢ, its frame (origin oᵢ, rotation Rᵢ) and its inertial parameters (mass mᵢ,
+//! centre of mass cᵢ and inertia Iᵢ about it, both given in link frame i). Gravity is the model's
+//! `gravity` vector. The actuator model is never included here.
+
+pub mod crba;
+pub mod energy;
+pub mod rnea;
+
+pub use crba::mass_matrix;
+pub use energy::{kinetic_energy, potential_energy};
+pub use rnea::{gravity_torque, inverse_dynamics};
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::data::ArmData;
+use super::model::ArmModel;
+
+/// World-frame mass, centre of mass and inertia about it of link `i`, from the current frames.
+pub(crate) fn world_inertia(
+    model: &ArmModel,
+    data: &ArmData,
+    i: usize,
+) -> (f64, Vector3<f64>, Matrix3<f64>) {
+    let inertial = &model.links()[i].inertial;
+    let frame = &data.frames[i + 1];
+    let r = frame.rotation.matrix();
+    let com = frame.translation.vector + r * inertial.com;
+    (inertial.mass, com, r * inertial.inertia * r.transpose())
+}

@@ -1,0 +1,185 @@
+//! Dynamics cross-checks: Newton–Euler against the composite-rigid-body mass matrix, against the
+//! Lagrangian formed from finite differences of M(q) and V(q), and against the energy balance.
+
+mod common;
+
+use nalgebra::{DMatrix, DVector};
+use rand::Rng;
+use ricon::arm::dynamics::{
+    gravity_torque, inverse_dynamics, kinetic_energy, mass_matrix, potential_energy,
+};
+use ricon::arm::{models::puma560, ArmData, ArmModel, Inertial};
+
+fn arms() -> Vec<ArmModel> {
+    // The mixed arm gets masses and full inertia tensors so every term is exercised.
+    let mut rng = common::rng(40);
+    let mixed = common::mixed_arm();
+    let links = mixed
+        .links()
+        .iter()
+        .map(|l| {
+            let a = nalgebra::Matrix3::from_fn(|_, _| rng.gen_range(-0.1..0.1));
+            l.clone().with_inertial(Inertial {
+                mass: rng.gen_range(0.5..3.0),
+                com: nalgebra::Vector3::from_fn(|_, _| rng.gen_range(-0.2..0.2)),
+                inertia: a * a.transpose() + nalgebra::Matrix3::identity() * 0.01,
+            })
+        })
+        .collect();
+    let mut heavy = ArmModel::new("mixed, with mass", links).unwrap();
+    heavy.set_base(&mixed.base()).unwrap();
+    heavy.set_tool(&mixed.tool()).unwrap();
+    vec![puma560(), heavy]
+}
+
+fn mass(arm: &ArmModel, data: &mut ArmData, q: &[f64]) -> DMatrix<f64> {
+    let n = arm.dof();
+    let mut m = vec![0.0; n * n];
+    mass_matrix(arm, data, q, &mut m).unwrap();
+    DMatrix::from_row_slice(n, n, &m)
+}
+
+fn tau(arm: &ArmModel, data: &mut ArmData, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
+    let mut t = vec![0.0; arm.dof()];
+    inverse_dynamics(arm, data, q, qd, qdd, &mut t).unwrap();
+    DVector::from_vec(t)
+}
+
+fn shifted(q: &[f64], dir: &[f64], h: f64) -> Vec<f64> {
+    q.iter().zip(dir).map(|(a, b)| a + h * b).collect()
+}
+
+#[test]
+fn rnea_columns_equal_the_crba_mass_matrix() {
+    for arm in arms() {
+        let n = arm.dof();
+        let mut data = ArmData::new(&arm);
+        let mut rng = common::rng(41);
+        for _ in 0..30 {
+            let q = common::random_q(&mut rng, n);
+            let m = mass(&arm, &mut data, &q);
+            assert!((&m - m.transpose()).amax() < 1e-14);
+            assert!(m.clone().cholesky().is_some(), "M not positive definite");
+            let zero = vec![0.0; n];
+            let g = tau(&arm, &mut data, &q, &zero, &zero);
+            let mut gt = vec![0.0; n];
+            gravity_torque(&arm, &mut data, &q, &mut gt).unwrap();
+            assert!((DVector::from_vec(gt) - &g).amax() < 1e-13);
+            for j in 0..n {
+                let mut e = zero.clone();
+                e[j] = 1.0;
+                let col = tau(&arm, &mut data, &q, &zero, &e) - &g;
+                assert!((col - m.column(j)).amax() < 1e-12, "column {j}");
+            }
+        }
+    }
+}
+
+#[test]
+fn rnea_equals_the_lagrangian_formed_by_finite_differences() {
+    // τ = M q̈ + Ṁ q̇ − ½ ∂(q̇ᵀMq̇)/∂q + ∂V/∂q, with every derivative taken numerically.
+    for arm in arms() {
+        let n = arm.dof();
+        let mut data = ArmData::new(&arm);
+        let mut rng = common::rng(42);
+        let h = 1e-6;
+        for _ in 0..20 {
+            let q = common::random_q(&mut rng, n);
+            let qd = DVector::from_vec(common::random_q(&mut rng, n));
+            let qdd = DVector::from_vec(common::random_q(&mut rng, n));
+            let m = mass(&arm, &mut data, &q);
+            let m_dot = (mass(&arm, &mut data, &shifted(&q, qd.as_slice(), h))
+                - mass(&arm, &mut data, &shifted(&q, qd.as_slice(), -h)))
+                / (2.0 * h);
+            let mut grad = DVector::zeros(n);
+            for k in 0..n {
+                let mut e = vec![0.0; n];
+                e[k] = 1.0;
+                let qp = shifted(&q, &e, h);
+                let qm = shifted(&q, &e, -h);
+                let kin = |m: DMatrix<f64>| 0.5 * qd.dot(&(m * &qd));
+                let dk =
+                    (kin(mass(&arm, &mut data, &qp)) - kin(mass(&arm, &mut data, &qm))) / (2.0 * h);
+                let dv = (potential_energy(&arm, &mut data, &qp).unwrap()
+                    - potential_energy(&arm, &mut data, &qm).unwrap())
+                    / (2.0 * h);
+                grad[k] = dv - dk;
+            }
+            let lagrange = &m * &qdd + &m_dot * &qd + grad;
+            let newton = tau(&arm, &mut data, &q, qd.as_slice(), qdd.as_slice());
+            assert!(
+                (&newton - &lagrange).amax() < 1e-6 * (1.0 + newton.amax()),
+                "{newton} vs {lagrange}"
+            );
+        }
+    }
+}
+
+#[test]
+fn kinetic_energy_from_link_velocities_equals_half_qd_m_qd() {
+    for arm in arms() {
+        let n = arm.dof();
+        let mut data = ArmData::new(&arm);
+        let mut rng = common::rng(43);
+        for _ in 0..30 {
+            let q = common::random_q(&mut rng, n);
+            let qd = DVector::from_vec(common::random_q(&mut rng, n));
+            let m = mass(&arm, &mut data, &q);
+            let t = kinetic_energy(&arm, &mut data, &q, qd.as_slice()).unwrap();
+            assert!((t - 0.5 * qd.dot(&(m * &qd))).abs() < 1e-12 * (1.0 + t));
+        }
+    }
+}
+
+#[test]
+fn power_balance_along_a_motion() {
+    // d(T + V)/dt = q̇ᵀτ for the torques that produce the motion.
+    for arm in arms() {
+        let n = arm.dof();
+        let mut data = ArmData::new(&arm);
+        let mut rng = common::rng(44);
+        for _ in 0..10 {
+            let q0 = common::random_q(&mut rng, n);
+            let qd0 = common::random_q(&mut rng, n);
+            let qdd = common::random_q(&mut rng, n);
+            let state = |t: f64| -> (Vec<f64>, Vec<f64>) {
+                let q = (0..n)
+                    .map(|i| q0[i] + qd0[i] * t + 0.5 * qdd[i] * t * t)
+                    .collect();
+                let qd = (0..n).map(|i| qd0[i] + qdd[i] * t).collect();
+                (q, qd)
+            };
+            let mut energy = |t: f64| {
+                let (q, qd) = state(t);
+                kinetic_energy(&arm, &mut data, &q, &qd).unwrap()
+                    + potential_energy(&arm, &mut data, &q).unwrap()
+            };
+            let h = 1e-5;
+            let power = (energy(h) - energy(-h)) / (2.0 * h);
+            let t0 = tau(&arm, &mut data, &q0, &qd0, &qdd);
+            let expected = DVector::from_vec(qd0.clone()).dot(&t0);
+            assert!(
+                (power - expected).abs() < 1e-6 * (1.0 + expected.abs()),
+                "{power} vs {expected}"
+            );
+        }
+    }
+}
+
+#[test]
+fn puma_gravity_torques_at_rest() {
+    // At qz with the upper arm horizontal, joint 2 holds both distal links; the gravity torque of
+    // joint 1 (vertical axis) is zero.
+    let puma = puma560();
+    let mut data = ArmData::new(&puma);
+    let mut g = [0.0; 6];
+    gravity_torque(&puma, &mut data, &[0.0; 6], &mut g).unwrap();
+    assert!(g[0].abs() < 1e-12);
+    assert!(g[1] > 10.0, "{g:?}");
+    // Vertical arm (qr): the joint-2 load is much smaller than with the arm stretched out (qs).
+    let mut gr = [0.0; 6];
+    gravity_torque(&puma, &mut data, puma.configuration("qr").unwrap(), &mut gr).unwrap();
+    let mut gs = [0.0; 6];
+    gravity_torque(&puma, &mut data, puma.configuration("qs").unwrap(), &mut gs).unwrap();
+    assert!(gr[1].abs() < gs[1].abs());
+}
