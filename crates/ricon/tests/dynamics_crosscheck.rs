@@ -1,12 +1,13 @@
-//! Dynamics cross-checks: Newton–Euler against the composite-rigid-body mass matrix, against the
-//! Lagrangian formed from finite differences of M(q) and V(q), and against the energy balance.
+//! Dynamics cross-checks: Newton–Euler against the textbook Lagrange–Euler equations, the
+//! composite-rigid-body mass matrix, the Lagrangian formed from finite differences of M(q) and
+//! V(q), and the energy balance.
 
 mod common;
 
 use nalgebra::{DMatrix, DVector};
 use rand::Rng;
 use ricon::arm::dynamics::{
-    gravity_torque, inverse_dynamics, kinetic_energy, mass_matrix, potential_energy,
+    gravity_torque, inverse_dynamics, kinetic_energy, lagrange_euler, mass_matrix, potential_energy,
 };
 use ricon::arm::{models::puma560, ArmData, ArmModel, Inertial};
 
@@ -47,6 +48,26 @@ fn tau(arm: &ArmModel, data: &mut ArmData, q: &[f64], qd: &[f64], qdd: &[f64]) -
 
 fn shifted(q: &[f64], dir: &[f64], h: f64) -> Vec<f64> {
     q.iter().zip(dir).map(|(a, b)| a + h * b).collect()
+}
+
+#[test]
+fn rnea_equals_the_textbook_lagrange_euler_equations() {
+    for arm in arms() {
+        let n = arm.dof();
+        let mut data = ArmData::new(&arm);
+        let mut rng = common::rng(45);
+        for _ in 0..20 {
+            let q = common::random_q(&mut rng, n);
+            let qd = common::random_q(&mut rng, n);
+            let qdd = common::random_q(&mut rng, n);
+            let le = DVector::from_vec(lagrange_euler(&arm, &q, &qd, &qdd).unwrap());
+            let ne = tau(&arm, &mut data, &q, &qd, &qdd);
+            assert!(
+                (&le - &ne).amax() < 1e-9 * (1.0 + ne.amax()),
+                "{le} vs {ne}"
+            );
+        }
+    }
 }
 
 #[test]

@@ -7,10 +7,12 @@
 
 pub mod crba;
 pub mod energy;
+pub mod lagrange;
 pub mod rnea;
 
 pub use crba::mass_matrix;
 pub use energy::{kinetic_energy, potential_energy};
+pub use lagrange::lagrange_euler;
 pub use rnea::{gravity_torque, inverse_dynamics};
 
 use nalgebra::{Matrix3, Vector3};
