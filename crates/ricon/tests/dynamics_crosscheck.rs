@@ -7,7 +7,8 @@ mod common;
 use nalgebra::{DMatrix, DVector};
 use rand::Rng;
 use ricon::arm::dynamics::{
-    gravity_torque, inverse_dynamics, kinetic_energy, lagrange_euler, mass_matrix, potential_energy,
+    coriolis_matrix, gravity_torque, inverse_dynamics, kinetic_energy, lagrange_euler, mass_matrix,
+    potential_energy,
 };
 use ricon::arm::{models::puma560, ArmData, ArmModel, Inertial};
 
@@ -203,4 +204,34 @@ fn puma_gravity_torques_at_rest() {
     let mut gs = [0.0; 6];
     gravity_torque(&puma, &mut data, puma.configuration("qs").unwrap(), &mut gs).unwrap();
     assert!(gr[1].abs() < gs[1].abs());
+}
+
+#[test]
+fn coriolis_matrix_reproduces_the_velocity_torques_and_m_dot_minus_2c_is_skew() {
+    for arm in arms() {
+        let n = arm.dof();
+        let mut data = ArmData::new(&arm);
+        let mut rng = common::rng(46);
+        let h = 1e-6;
+        for _ in 0..20 {
+            let q = common::random_q(&mut rng, n);
+            let qd = common::random_q(&mut rng, n);
+            let mut c = vec![0.0; n * n];
+            coriolis_matrix(&arm, &mut data, &q, &qd, &mut c).unwrap();
+            let c = DMatrix::from_row_slice(n, n, &c);
+            let zero = vec![0.0; n];
+            let velocity_torques =
+                tau(&arm, &mut data, &q, &qd, &zero) - tau(&arm, &mut data, &q, &zero, &zero);
+            assert!((&c * DVector::from_vec(qd.clone()) - velocity_torques).amax() < 1e-12);
+            let m_dot = (mass(&arm, &mut data, &shifted(&q, &qd, h))
+                - mass(&arm, &mut data, &shifted(&q, &qd, -h)))
+                / (2.0 * h);
+            let s = m_dot - &c * 2.0;
+            assert!(
+                (&s + s.transpose()).amax() < 1e-7,
+                "Ṁ − 2C not skew: {}",
+                (&s + s.transpose()).amax()
+            );
+        }
+    }
 }

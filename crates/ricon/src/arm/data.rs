@@ -28,6 +28,13 @@ pub struct ArmData {
     pub(crate) acc: Vec<Vector3<f64>>,
     /// Spatial axis of each joint about the world origin, for the mass matrix.
     pub(crate) axes: Vec<Vector6<f64>>,
+    /// For the Coriolis matrix: each joint's axis rate ż and the velocity of its origin, each
+    /// link's v₀ (velocity of its point at the world origin), and the columns of one link's
+    /// Jᵥ, J_ω, J̇ᵥ, J̇_ω.
+    pub(crate) axis_rate: Vec<Vector3<f64>>,
+    pub(crate) origin_rate: Vec<Vector3<f64>>,
+    pub(crate) origin_velocity: Vec<Vector3<f64>>,
+    pub(crate) columns: Vec<[Vector3<f64>; 4]>,
     /// n zeros, standing for q̇ = q̈ = 0.
     pub(crate) zeros: Vec<f64>,
 }
@@ -47,6 +54,10 @@ impl ArmData {
             alpha: vec![Vector3::zeros(); n],
             acc: vec![Vector3::zeros(); n],
             axes: vec![Vector6::zeros(); n],
+            axis_rate: vec![Vector3::zeros(); n],
+            origin_rate: vec![Vector3::zeros(); n],
+            origin_velocity: vec![Vector3::zeros(); n],
+            columns: vec![[Vector3::zeros(); 4]; n],
             zeros: vec![0.0; n],
         }
     }

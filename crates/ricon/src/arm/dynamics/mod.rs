@@ -5,11 +5,13 @@
 //! centre of mass cᵢ and inertia Iᵢ about it, both given in link frame i). Gravity is the model's
 //! `gravity` vector. The actuator model is never included here.
 
+pub mod coriolis;
 pub mod crba;
 pub mod energy;
 pub mod lagrange;
 pub mod rnea;
 
+pub use coriolis::coriolis_matrix;
 pub use crba::mass_matrix;
 pub use energy::{kinetic_energy, potential_energy};
 pub use lagrange::lagrange_euler;
