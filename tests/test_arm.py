@@ -211,3 +211,12 @@ def test_bad_input(puma):
         puma.forward_kinematics(puma.qn, out=np.empty((3, 3)))
     with pytest.raises(ricon.exceptions.InvalidTransformError):
         puma.base = np.ones((4, 4))
+
+
+def test_inertial_parameters_are_validated():
+    with pytest.raises(ModelError, match="not symmetric"):
+        ricon.Link("revolute", mass=1.0, inertia=[[1, 0.5, 0], [0, 1, 0], [0, 0, 1]])
+    with pytest.raises(ModelError, match="positive semi-definite"):
+        ricon.Link("revolute", mass=1.0, inertia=[1.0, 1.0, -0.5])
+    with pytest.raises(ModelError, match="mass"):
+        ricon.Link("revolute", mass=-1.0)

@@ -71,12 +71,7 @@ fn inertia_tensor(obj: &Bound<'_, PyAny>) -> PyResult<Matrix3<f64>> {
             ))
         }
     };
-    if (m - m.transpose()).amax() > 1e-12 || m.iter().any(|x| !x.is_finite()) {
-        return Err(raise(
-            "ModelError",
-            format!("inertia: expected a finite symmetric tensor, got {m}"),
-        ));
-    }
+    // Symmetry, finiteness and positive semi-definiteness are checked by the core model.
     Ok(m)
 }
 

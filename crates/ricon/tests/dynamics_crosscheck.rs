@@ -7,8 +7,8 @@ mod common;
 use nalgebra::{DMatrix, DVector};
 use rand::Rng;
 use ricon::arm::dynamics::{
-    coriolis_matrix, gravity_torque, inverse_dynamics, kinetic_energy, lagrange_euler, mass_matrix,
-    potential_energy,
+    coriolis_matrix, forward_dynamics, gravity_torque, inverse_dynamics, kinetic_energy,
+    lagrange_euler, mass_matrix, potential_energy,
 };
 use ricon::arm::{models::puma560, ArmData, ArmModel, Inertial};
 
@@ -43,7 +43,7 @@ fn mass(arm: &ArmModel, data: &mut ArmData, q: &[f64]) -> DMatrix<f64> {
 
 fn tau(arm: &ArmModel, data: &mut ArmData, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
     let mut t = vec![0.0; arm.dof()];
-    inverse_dynamics(arm, data, q, qd, qdd, &mut t).unwrap();
+    inverse_dynamics(arm, data, q, qd, qdd, false, &mut t).unwrap();
     DVector::from_vec(t)
 }
 
@@ -234,4 +234,61 @@ fn coriolis_matrix_reproduces_the_velocity_torques_and_m_dot_minus_2c_is_skew() 
             );
         }
     }
+}
+
+#[test]
+fn forward_dynamics_inverts_inverse_dynamics_with_and_without_actuators() {
+    for arm in arms() {
+        let n = arm.dof();
+        let mut data = ArmData::new(&arm);
+        let mut rng = common::rng(47);
+        for actuators in [false, true] {
+            for _ in 0..20 {
+                let q = common::random_q(&mut rng, n);
+                let qd = common::random_q(&mut rng, n);
+                let qdd = common::random_q(&mut rng, n);
+                let mut t = vec![0.0; n];
+                inverse_dynamics(&arm, &mut data, &q, &qd, &qdd, actuators, &mut t).unwrap();
+                let mut back = vec![0.0; n];
+                forward_dynamics(&arm, &mut data, &q, &qd, &t, actuators, &mut back).unwrap();
+                let err = back
+                    .iter()
+                    .zip(&qdd)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max);
+                assert!(err < 1e-9, "actuators {actuators}: {err}");
+            }
+        }
+    }
+}
+
+#[test]
+fn actuator_terms_follow_the_documented_convention() {
+    use ricon::arm::dynamics::actuator::{friction_torque, reflected_inertia};
+    let puma = puma560();
+    let a = &puma.links()[1].actuator; // G = 107.815, Jm = 200e-6, B = 0.817e-3, Tc = (0.126, -0.071)
+    assert!((reflected_inertia(a) - 107.815f64.powi(2) * 200e-6).abs() < 1e-12);
+    let w = 107.815 * 0.5;
+    assert!((friction_torque(a, 0.5) - 107.815 * (0.817e-3 * w + 0.126)).abs() < 1e-12);
+    assert!((friction_torque(a, -0.5) - 107.815 * (-0.817e-3 * w - 0.071)).abs() < 1e-12);
+    assert_eq!(friction_torque(a, 0.0), 0.0);
+    // A negative gear ratio (joint 1) reverses the motor speed, not the sign of the joint torque.
+    let a1 = &puma.links()[0].actuator;
+    assert!(friction_torque(a1, 0.3) > 0.0 && friction_torque(a1, -0.3) < 0.0);
+    // A zero mass matrix cannot be inverted: a typed error, not NaN.
+    let bare = ArmModel::new(
+        "massless",
+        vec![ricon::arm::Link::standard_dh(
+            ricon::arm::JointKind::Revolute,
+            0.3,
+            0.0,
+            0.0,
+            0.0,
+        )],
+    )
+    .unwrap();
+    let mut data = ArmData::new(&bare);
+    let mut out = [0.0];
+    assert!(forward_dynamics(&bare, &mut data, &[0.0], &[0.0], &[1.0], false, &mut out).is_err());
+    assert!(forward_dynamics(&bare, &mut data, &[0.0], &[0.0], &[1.0], false, &mut out).is_err());
 }

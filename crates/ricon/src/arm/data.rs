@@ -1,6 +1,6 @@
 //! The workspace of the arm algorithms, sized once from a model.
 
-use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, Vector6, U6};
+use nalgebra::{DMatrix, Dyn, Matrix6xX, OMatrix, Vector3, Vector6, U6};
 
 use super::model::ArmModel;
 use crate::spatial::Pose;
@@ -35,6 +35,8 @@ pub struct ArmData {
     pub(crate) origin_rate: Vec<Vector3<f64>>,
     pub(crate) origin_velocity: Vec<Vector3<f64>>,
     pub(crate) columns: Vec<[Vector3<f64>; 4]>,
+    /// The n×n mass matrix (and its Cholesky factor) of forward dynamics.
+    pub(crate) mass: DMatrix<f64>,
     /// n zeros, standing for q̇ = q̈ = 0.
     pub(crate) zeros: Vec<f64>,
 }
@@ -58,6 +60,7 @@ impl ArmData {
             origin_rate: vec![Vector3::zeros(); n],
             origin_velocity: vec![Vector3::zeros(); n],
             columns: vec![[Vector3::zeros(); 4]; n],
+            mass: DMatrix::zeros(n, n),
             zeros: vec![0.0; n],
         }
     }

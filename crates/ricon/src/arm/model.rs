@@ -253,6 +253,37 @@ fn check_finite_params(index: usize, values: &[(&str, f64)]) -> Result<()> {
     }
 }
 
+/// The centre of mass must be finite and the inertia tensor symmetric positive semi-definite.
+fn check_inertial(index: usize, inertial: &Inertial) -> Result<()> {
+    let bad = |detail: String| {
+        Err(Error::Model {
+            detail: format!("link {index}: {detail}"),
+        })
+    };
+    if let Some(v) = inertial
+        .com
+        .iter()
+        .chain(inertial.inertia.iter())
+        .find(|v| !v.is_finite())
+    {
+        return bad(format!(
+            "inertial parameters contain {v}, expected finite numbers"
+        ));
+    }
+    let i = &inertial.inertia;
+    let scale = i.amax().max(1e-300);
+    if (i - i.transpose()).amax() > 1e-12 * scale {
+        return bad(format!("inertia tensor is not symmetric: {i}"));
+    }
+    let smallest = i.symmetric_eigenvalues().min();
+    if smallest < -1e-12 * scale {
+        return bad(format!(
+            "inertia tensor has eigenvalue {smallest:.3e}, expected positive semi-definite"
+        ));
+    }
+    Ok(())
+}
+
 fn compile(index: usize, link: &Link) -> Result<CompiledLink> {
     let (lo, hi) = link.limits;
     if lo.is_nan() || hi.is_nan() || lo > hi {
@@ -269,6 +300,7 @@ fn compile(index: usize, link: &Link) -> Result<CompiledLink> {
             detail: format!("link {index}: mass = {}, expected ≥ 0", link.inertial.mass),
         });
     }
+    check_inertial(index, &link.inertial)?;
     let (pre, post) = match link.geometry {
         Geometry::StandardDh { a, alpha, d, theta } => {
             check_finite_params(

@@ -5,15 +5,18 @@
 //! centre of mass cᵢ and inertia Iᵢ about it, both given in link frame i). Gravity is the model's
 //! `gravity` vector. The actuator model is never included here.
 
+pub mod actuator;
 pub mod coriolis;
 pub mod crba;
 pub mod energy;
+pub mod forward;
 pub mod lagrange;
 pub mod rnea;
 
 pub use coriolis::coriolis_matrix;
 pub use crba::mass_matrix;
 pub use energy::{kinetic_energy, potential_energy};
+pub use forward::forward_dynamics;
 pub use lagrange::lagrange_euler;
 pub use rnea::{gravity_torque, inverse_dynamics};
 

@@ -14,13 +14,15 @@ use crate::arm::kinematics::update_frames;
 use crate::arm::model::{ArmModel, JointKind};
 use crate::error::{check_len, check_vector, Result};
 
-/// Joint torques τ = M(q)q̈ + C(q, q̇)q̇ + g(q) of the rigid arm (no actuator terms), into `tau`.
+/// Joint torques τ = M(q)q̈ + C(q, q̇)q̇ + g(q) of the rigid arm, into `tau`; with `actuators`, plus
+/// the motor inertia and friction torques of [`super::actuator`].
 pub fn inverse_dynamics(
     model: &ArmModel,
     data: &mut ArmData,
     q: &[f64],
     qd: &[f64],
     qdd: &[f64],
+    actuators: bool,
     tau: &mut [f64],
 ) -> Result<()> {
     let n = model.dof();
@@ -30,6 +32,9 @@ pub fn inverse_dynamics(
     check_len("tau", tau, n)?;
     update_frames(model, data, q);
     rnea(model, data, qd, qdd, tau);
+    if actuators {
+        super::actuator::add_actuator_torques(model, qd, qdd, tau);
+    }
     Ok(())
 }
 

@@ -1,0 +1,62 @@
+//! Forward dynamics q̈ = M(q)⁻¹(τ − C(q, q̇)q̇ − g(q)), by the mass matrix of the composite rigid
+//! body algorithm and a Cholesky solve. For six joints this is faster than the articulated body
+//! algorithm (measured in the crate's benchmarks), and M is at hand for the actuator terms.
+
+use nalgebra::{Cholesky, DMatrix, DVectorViewMut};
+
+use super::actuator;
+use super::crba::mass_matrix;
+use super::rnea::rnea;
+use crate::arm::data::ArmData;
+use crate::arm::model::ArmModel;
+use crate::error::{check_len, check_vector, Error, Result};
+
+/// Joint accelerations for torques `tau` at (q, q̇), into `qdd`. With `actuators`, the motor
+/// inertia G²Jm is added to M and the friction torque of [`actuator::friction_torque`] is
+/// subtracted from τ.
+pub fn forward_dynamics(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    actuators: bool,
+    qdd: &mut [f64],
+) -> Result<()> {
+    let n = model.dof();
+    check_vector("qd", qd, n)?;
+    check_vector("tau", tau, n)?;
+    check_len("qdd", qdd, n)?;
+    let mut m = std::mem::take(&mut data.mass);
+    if let Err(e) = mass_matrix(model, data, q, m.as_mut_slice()) {
+        data.mass = m;
+        return Err(e);
+    }
+    // The bias C q̇ + g from one Newton–Euler pass with q̈ = 0, on the frames just computed.
+    let zeros = std::mem::take(&mut data.zeros);
+    rnea(model, data, qd, &zeros, qdd);
+    data.zeros = zeros;
+    for (a, t) in qdd.iter_mut().zip(tau) {
+        *a = t - *a;
+    }
+    if actuators {
+        actuator::add_reflected_inertia(model, m.as_mut_slice());
+        for (i, link) in model.links().iter().enumerate() {
+            qdd[i] -= actuator::friction_torque(&link.actuator, qd[i]);
+        }
+    }
+    match Cholesky::new(m) {
+        Some(chol) => {
+            chol.solve_mut(&mut DVectorViewMut::from_slice(qdd, n));
+            data.mass = chol.unpack();
+            Ok(())
+        }
+        None => {
+            data.mass = DMatrix::zeros(n, n);
+            Err(Error::Singular {
+                what: "mass matrix",
+                detail: "M(q) is not positive definite; check the link masses and inertias".into(),
+            })
+        }
+    }
+}
