@@ -12,7 +12,7 @@ use ricon::arm::{
     self, Actuator, ArmData, ArmModel, Frame, Geometry, Inertial, JointKind, Link, SrGains,
 };
 
-use crate::convert::{batch_of, input, map_items, output};
+use crate::convert::{batch_of, input, map_items, output, stack_rows};
 use crate::errors::{raise, IntoPy};
 use crate::transforms::{get4, put4};
 
@@ -260,8 +260,8 @@ impl PyLink {
 /// A serial arm. Immutable except for its base and tool transforms.
 #[pyclass(name = "ArmModel", module = "ricon")]
 pub struct PyArmModel {
-    model: ArmModel,
-    data: Mutex<ArmData>,
+    pub(crate) model: ArmModel,
+    pub(crate) data: Mutex<ArmData>,
     /// The closed-form solver, or why this arm has none.
     ik: ricon::Result<Puma560Ik>,
 }
@@ -604,31 +604,7 @@ impl PyArmModel {
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let model = &self.model;
         let n = model.dof();
-        let (qa, qda) = (input(q, "q")?, input(qd, "qd")?);
-        let batch = batch_of("q", qa.shape(), &[n])?;
-        if qa.shape() != qda.shape() {
-            return Err(raise(
-                "ShapeError",
-                format!(
-                    "qd: expected the shape of q, {:?}, got {:?}",
-                    qa.shape(),
-                    qda.shape()
-                ),
-            ));
-        }
-        // Rows of [q, q̇] side by side, so one batch call carries both.
-        let (qs, qds) = (qa.as_slice()?, qda.as_slice()?);
-        let both: Vec<f64> = qs
-            .chunks(n)
-            .zip(qds.chunks(n))
-            .flat_map(|(a, b)| a.iter().chain(b).copied())
-            .collect();
-        let both = match batch {
-            None => PyArray1::from_vec(py, both).into_any(),
-            Some(rows) => PyArray1::from_vec(py, both)
-                .reshape([rows, 2 * n])?
-                .into_any(),
-        };
+        let both = stack_rows(py, &[(q, "q"), (qd, "qd")], n)?;
         let mut guard = self.data.lock().expect("workspace lock");
         map_items(
             py,

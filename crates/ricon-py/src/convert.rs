@@ -1,7 +1,7 @@
 //! numpy arrays in and out: dtype and layout conversion, shape checks with the argument's name,
 //! `out=` arrays, and batch dispatch with the GIL released.
 
-use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -131,7 +131,7 @@ where
     I: Fn() -> D + Sync + Send,
     F: Fn(&mut D, &[f64], &mut [f64]) -> ricon::Result<()> + Sync + Send,
 {
-    const SMALL: usize = 16;
+    const SMALL: usize = 32;
     let width: usize = item.iter().product();
     let one = x
         .cast::<PyArrayDyn<f64>>()
@@ -198,4 +198,48 @@ where
         .py_err()?;
     }
     Ok(y)
+}
+
+/// Several arguments of the same shape, (n,) or (N, n), side by side as rows of k·n values, so one
+/// call of [`map_items`] carries them all; the first argument names the batch.
+pub fn stack_rows<'py>(
+    py: Python<'py>,
+    args: &[(&Bound<'py, PyAny>, &str)],
+    n: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    let arrays = args
+        .iter()
+        .map(|(a, name)| input(a, name))
+        .collect::<PyResult<Vec<_>>>()?;
+    let (first, first_name) = (&arrays[0], args[0].1);
+    let batch = batch_of(first_name, first.shape(), &[n])?;
+    for (a, (_, name)) in arrays.iter().zip(args).skip(1) {
+        if a.shape() != first.shape() {
+            return Err(raise(
+                "ShapeError",
+                format!(
+                    "{name}: expected the shape of {first_name}, {}, got {}",
+                    ShapeText(first.shape()),
+                    ShapeText(a.shape())
+                ),
+            ));
+        }
+    }
+    let slices = arrays
+        .iter()
+        .map(|a| a.as_slice())
+        .collect::<Result<Vec<_>, _>>()?;
+    let rows = batch.unwrap_or(1);
+    let mut stacked = Vec::with_capacity(rows * n * args.len());
+    for r in 0..rows {
+        for s in &slices {
+            stacked.extend_from_slice(&s[r * n..(r + 1) * n]);
+        }
+    }
+    let width = n * args.len();
+    let array = PyArray1::from_vec(py, stacked);
+    Ok(match batch {
+        None => array.into_any(),
+        Some(rows) => array.reshape([rows, width])?.into_any(),
+    })
 }

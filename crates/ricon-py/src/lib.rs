@@ -2,6 +2,7 @@
 
 mod arm;
 mod convert;
+mod dynamics;
 mod errors;
 mod models;
 mod transforms;

@@ -1,0 +1,85 @@
+"""Arm dynamics from Python: the bindings against the identities the dynamics must satisfy."""
+
+import numpy as np
+import pytest
+
+from ricon.exceptions import NonFiniteError, ShapeError, SingularError
+
+
+def states(rng, n=6, count=20):
+    return [rng.uniform(-2, 2, (3, n)) for _ in range(count)]
+
+
+def test_identities_hold_for_single_calls(puma, rng):
+    for q, qd, qdd in states(rng):
+        M = puma.mass_matrix(q)
+        C = puma.coriolis_matrix(q, qd)
+        g = puma.gravity_torque(q)
+        tau = puma.inverse_dynamics(q, qd, qdd)
+        np.testing.assert_allclose(tau, M @ qdd + C @ qd + g, atol=1e-10)
+        np.testing.assert_allclose(M, M.T, atol=1e-14)
+        assert np.all(np.linalg.eigvalsh(M) > 0)
+        np.testing.assert_allclose(puma.forward_dynamics(q, qd, tau), qdd, atol=1e-9)
+        T, V = puma.energy(q, qd)
+        assert np.isclose(T, 0.5 * qd @ M @ qd, rtol=1e-12)
+
+
+def test_actuator_terms_are_opt_in(puma, rng):
+    q, qd, qdd = rng.uniform(-1, 1, (3, 6))
+    rigid = puma.inverse_dynamics(q, qd, qdd)
+    driven = puma.inverse_dynamics(q, qd, qdd, actuators=True)
+    G = np.array([link.actuator["gear_ratio"] for link in puma.links])
+    Jm = np.array([link.actuator["motor_inertia"] for link in puma.links])
+    B = np.array([link.actuator["viscous"] for link in puma.links])
+    tc = np.array([link.actuator["coulomb"] for link in puma.links])
+    w = G * qd
+    coulomb = np.where(w > 0, tc[:, 0], np.where(w < 0, tc[:, 1], 0.0))
+    np.testing.assert_allclose(driven - rigid, G**2 * Jm * qdd + G * (B * w + coulomb), atol=1e-12)
+    M = puma.mass_matrix(q)
+    np.testing.assert_allclose(
+        puma.mass_matrix(q, actuators=True) - M, np.diag(G**2 * Jm), atol=1e-14
+    )
+    np.testing.assert_allclose(puma.forward_dynamics(q, qd, driven, actuators=True), qdd, atol=1e-9)
+
+
+def test_batches_equal_single_calls(puma, rng):
+    q, qd, qdd = rng.uniform(-2, 2, (3, 400, 6))
+    tau = puma.inverse_dynamics(q, qd, qdd)
+    M = puma.mass_matrix(q)
+    C = puma.coriolis_matrix(q, qd)
+    E = puma.energy(q, qd)
+    assert (
+        tau.shape == (400, 6)
+        and M.shape == (400, 6, 6)
+        and C.shape == (400, 6, 6)
+        and E.shape == (400, 2)
+    )
+    for i in (0, 211, 399):
+        np.testing.assert_array_equal(tau[i], puma.inverse_dynamics(q[i], qd[i], qdd[i]))
+        np.testing.assert_array_equal(M[i], puma.mass_matrix(q[i]))
+        np.testing.assert_array_equal(C[i], puma.coriolis_matrix(q[i], qd[i]))
+    np.testing.assert_allclose(puma.forward_dynamics(q, qd, tau), qdd, atol=1e-9)
+    np.testing.assert_array_equal(puma.gravity_torque(q)[5], puma.gravity_torque(q[5]))
+
+
+def test_gravity_torque_is_the_gradient_of_potential_energy(puma, rng):
+    q = rng.uniform(-2, 2, 6)
+    h = 1e-6
+    grad = [
+        (puma.energy(q + h * e, np.zeros(6))[1] - puma.energy(q - h * e, np.zeros(6))[1]) / (2 * h)
+        for e in np.eye(6)
+    ]
+    np.testing.assert_allclose(puma.gravity_torque(q), grad, atol=1e-7)
+
+
+def test_bad_input(puma):
+    z = np.zeros(6)
+    with pytest.raises(ShapeError, match="qd: expected the shape of q"):
+        puma.inverse_dynamics(z, np.zeros(5), z)
+    with pytest.raises(NonFiniteError, match="tau"):
+        puma.forward_dynamics(z, z, np.full(6, np.nan))
+    import ricon
+
+    massless = ricon.ArmModel([ricon.Link("revolute", a=0.3)])
+    with pytest.raises(SingularError, match="mass matrix"):
+        massless.forward_dynamics([0.0], [0.0], [1.0])
