@@ -50,8 +50,9 @@ $(BENCH)/.ready: Makefile
 # Core timings (criterion), then ricon against Pinocchio and the Robotics Toolbox from Python.
 bench: $(BENCH)/.ready
 	VIRTUAL_ENV=$(abspath $(BENCH)) $(BENCH)/bin/maturin develop --release --quiet
-	cargo bench -p ricon --bench kinematics
+	cargo bench -p ricon --bench kinematics --bench dynamics
 	$(BENCH)/bin/python benches/bench_kinematics.py
+	$(BENCH)/bin/python benches/bench_dynamics.py
 
 clean:
 	rm -rf $(VENV) $(BENCH) $(OUT) target
