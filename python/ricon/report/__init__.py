@@ -50,9 +50,9 @@ class Context:
 
 
 def _chapters() -> list[Any]:
-    from ricon.report import kinematics
+    from ricon.report import dynamics, kinematics
 
-    return [kinematics]
+    return [kinematics, dynamics]
 
 
 STYLE = """

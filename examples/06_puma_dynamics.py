@@ -1,0 +1,35 @@
+"""PUMA 560 dynamics: inverse and forward dynamics, M, C, g, energy, and the actuator model."""
+
+import time
+
+import numpy as np
+
+import ricon
+
+puma = ricon.models.puma560()
+q, qd, qdd = puma.qn, np.full(6, 0.5), np.full(6, 1.0)
+
+tau = puma.inverse_dynamics(q, qd, qdd)
+M, C, g = puma.mass_matrix(q), puma.coriolis_matrix(q, qd), puma.gravity_torque(q)
+print("τ (N·m)          ", np.round(tau, 4))
+print("M q̈ + C q̇ + g    ", np.round(M @ qdd + C @ qd + g, 4))
+print("forward dynamics ", np.round(puma.forward_dynamics(q, qd, tau), 12))
+T, V = puma.energy(q, qd)
+print(f"kinetic {T:.4f} J = ½ q̇ᵀMq̇ = {0.5 * qd @ M @ qd:.4f} J; potential {V:.4f} J")
+
+# The drives: motor inertia through the gears and friction, added only when asked for.
+driven = puma.inverse_dynamics(q, qd, qdd, actuators=True)
+print("with actuators   ", np.round(driven, 4))
+print(
+    "cond M: rigid",
+    round(np.linalg.cond(M)),
+    "with drives",
+    round(np.linalg.cond(puma.mass_matrix(q, actuators=True)), 1),
+)
+
+# One call for 100,000 states.
+rng = np.random.default_rng(0)
+qs, qds, qdds = rng.uniform(-2, 2, (3, 100_000, 6))
+start = time.perf_counter()
+puma.inverse_dynamics(qs, qds, qdds)
+print(f"inverse dynamics of 100,000 states in {(time.perf_counter() - start) * 1e3:.0f} ms")
