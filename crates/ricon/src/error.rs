@@ -59,6 +59,9 @@ pub enum Error {
     /// A robot model is malformed or unsuited to the requested algorithm.
     #[error("model: {detail}")]
     Model { detail: String },
+    /// A simulation left the finite range (or the divergence bound) at `time`.
+    #[error("simulation diverged at t = {time} s: {detail}")]
+    Diverged { time: f64, detail: String },
     /// An error in one row of a batch call.
     #[error("row {row}: {source}")]
     Row { row: usize, source: Box<Error> },

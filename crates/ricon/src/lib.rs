@@ -9,7 +9,9 @@
 
 pub mod arm;
 pub mod batch;
+pub mod control;
 pub mod error;
+pub mod sim;
 pub mod spatial;
 
 pub use error::{Error, Result};

@@ -1,0 +1,54 @@
+//! Arm controllers (SCOPE 6.2): independent-joint PD and PID, PD with gravity compensation,
+//! computed torque and feed-forward plus feedback. Each has an allocation-free `step` for a
+//! real-time loop, and all share the [`ArmController`] interface the simulator drives.
+
+pub mod computed_torque;
+pub mod feedforward;
+pub mod gravity_compensation;
+pub mod independent_joint;
+
+pub use computed_torque::ComputedTorque;
+pub use feedforward::FeedForward;
+pub use gravity_compensation::PdGravity;
+pub use independent_joint::{Pd, Pid};
+
+use crate::error::{Error, Result};
+
+/// The desired motion at one instant: position, velocity and acceleration of every joint.
+#[derive(Debug, Clone, Copy)]
+pub struct Setpoint<'a> {
+    pub q: &'a [f64],
+    pub qd: &'a [f64],
+    pub qdd: &'a [f64],
+}
+
+/// A joint-torque controller sampled once per control period.
+pub trait ArmController: Send {
+    /// Torques `tau` for the measured state (q, q̇) at time `t` and the set-point `r`; `dt` is the
+    /// control period (used by integral action).
+    fn step(
+        &mut self,
+        t: f64,
+        dt: f64,
+        q: &[f64],
+        qd: &[f64],
+        r: &Setpoint<'_>,
+        tau: &mut [f64],
+    ) -> Result<()>;
+
+    /// Forget internal state (integrators) before a new run.
+    fn reset(&mut self) {}
+}
+
+/// Check a gain vector: one finite, non-negative value per joint.
+pub(crate) fn check_gains(arg: &'static str, gains: &[f64], n: usize) -> Result<()> {
+    crate::error::check_vector(arg, gains, n)?;
+    match gains.iter().position(|g| *g < 0.0) {
+        None => Ok(()),
+        Some(i) => Err(Error::InvalidArgument {
+            arg,
+            expected: "gains ≥ 0".into(),
+            got: format!("{arg}[{i}] = {}", gains[i]),
+        }),
+    }
+}

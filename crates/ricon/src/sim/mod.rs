@@ -1,0 +1,240 @@
+//! Closed-loop simulation of an arm under a controller, entirely in Rust (SCOPE 6.2).
+//!
+//! The controller is sampled once per step of length `dt` and its torque held over the step
+//! (a digital controller), while the plant q̈ = M(q)⁻¹(τ − C q̇ − g) is integrated by fixed-step
+//! RK4 or semi-implicit (symplectic) Euler. Coulomb friction, when the actuator model is on, is a
+//! discontinuous function of q̇ evaluated at the integrator's stages; a fixed step never stalls
+//! on it (the price is a chatter of one step's size around q̇ = 0, documented, not hidden).
+
+use crate::arm::dynamics::{forward_dynamics, kinetic_energy, potential_energy};
+use crate::arm::{ArmData, ArmModel};
+use crate::control::{ArmController, Setpoint};
+use crate::error::{check_len, check_vector, Error, Result};
+
+/// The integration scheme of the plant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Integrator {
+    /// Classical fourth-order Runge–Kutta.
+    Rk4,
+    /// q̇ ← q̇ + dt·q̈(q, q̇); q ← q + dt·q̇ (first order, symplectic).
+    SemiImplicitEuler,
+}
+
+/// Settings of a run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimOptions {
+    /// Control period and integration step (s).
+    pub dt: f64,
+    pub integrator: Integrator,
+    /// Per-joint torque limits |τᵢ| ≤ limitᵢ applied to the controller's output.
+    pub torque_limit: Option<Vec<f64>>,
+    /// Include the actuator model (motor inertia and friction) in the plant.
+    pub actuators: bool,
+}
+
+/// Samples of a run, one per control step: time (K), and K×n row-major joint quantities.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimResult {
+    pub t: Vec<f64>,
+    pub q: Vec<f64>,
+    pub qd: Vec<f64>,
+    pub qdd: Vec<f64>,
+    pub tau: Vec<f64>,
+    /// Tracking error q_d − q.
+    pub error: Vec<f64>,
+    /// Total mechanical energy T + V of the rigid arm (J).
+    pub energy: Vec<f64>,
+}
+
+/// Above this joint speed (rad/s or m/s) a run is declared diverged.
+const DIVERGED_SPEED: f64 = 1e6;
+
+/// Run `controller` on `model` from (q0, q̇0) along the reference sampled every `dt`: `q_ref`,
+/// `qd_ref` and `qdd_ref` hold K rows of n values; the run has K steps.
+#[allow(clippy::too_many_arguments)]
+pub fn simulate(
+    model: &ArmModel,
+    controller: &mut dyn ArmController,
+    q_ref: &[f64],
+    qd_ref: &[f64],
+    qdd_ref: &[f64],
+    q0: &[f64],
+    qd0: &[f64],
+    options: &SimOptions,
+) -> Result<SimResult> {
+    let n = model.dof();
+    let steps = q_ref.len() / n;
+    if steps == 0 || q_ref.len() != steps * n {
+        return Err(Error::Shape {
+            arg: "q_ref",
+            expected: format!("(K, {n}) with K ≥ 1"),
+            got: format!("{} values", q_ref.len()),
+        });
+    }
+    for (arg, r) in [("q_ref", q_ref), ("qd_ref", qd_ref), ("qdd_ref", qdd_ref)] {
+        check_vector(arg, r, steps * n)?;
+    }
+    check_vector("q0", q0, n)?;
+    check_vector("qd0", qd0, n)?;
+    let dt = options.dt;
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(Error::InvalidArgument {
+            arg: "dt",
+            expected: "a finite time step > 0 s".into(),
+            got: dt.to_string(),
+        });
+    }
+    if let Some(limit) = &options.torque_limit {
+        check_len("torque_limit", limit, n)?;
+        crate::control::check_gains("torque_limit", limit, n)?;
+    }
+    let mut data = ArmData::new(model);
+    let mut plant = Plant::new(model, options.actuators);
+    let (mut q, mut qd) = (q0.to_vec(), qd0.to_vec());
+    let mut tau = vec![0.0; n];
+    let mut out = SimResult {
+        t: Vec::with_capacity(steps),
+        q: Vec::with_capacity(steps * n),
+        qd: Vec::with_capacity(steps * n),
+        qdd: Vec::with_capacity(steps * n),
+        tau: Vec::with_capacity(steps * n),
+        error: Vec::with_capacity(steps * n),
+        energy: Vec::with_capacity(steps),
+    };
+    controller.reset();
+    for k in 0..steps {
+        let t = k as f64 * dt;
+        let rows = k * n..(k + 1) * n;
+        let r = Setpoint {
+            q: &q_ref[rows.clone()],
+            qd: &qd_ref[rows.clone()],
+            qdd: &qdd_ref[rows],
+        };
+        controller.step(t, dt, &q, &qd, &r, &mut tau)?;
+        if let Some(limit) = &options.torque_limit {
+            for (x, l) in tau.iter_mut().zip(limit) {
+                *x = x.clamp(-l, *l);
+            }
+        }
+        if let Some(i) = tau.iter().position(|x| !x.is_finite()) {
+            return Err(Error::Diverged {
+                time: t,
+                detail: format!("the controller gave τ[{i}] = {}", tau[i]),
+            });
+        }
+        out.t.push(t);
+        out.q.extend_from_slice(&q);
+        out.qd.extend_from_slice(&qd);
+        out.tau.extend_from_slice(&tau);
+        out.error.extend(r.q.iter().zip(&q).map(|(a, b)| a - b));
+        out.energy.push(
+            kinetic_energy(model, &mut data, &q, &qd)? + potential_energy(model, &mut data, &q)?,
+        );
+        let qdd = plant
+            .step(&mut q, &mut qd, &tau, dt, options.integrator)
+            .map_err(|e| match e {
+                Error::NonFinite { .. } => Error::Diverged {
+                    time: t,
+                    detail: format!("an integrator stage left the finite range ({e})"),
+                },
+                other => other,
+            })?;
+        out.qdd.extend_from_slice(qdd);
+        if let Some(i) = q
+            .iter()
+            .chain(&qd)
+            .position(|x| !x.is_finite() || x.abs() > DIVERGED_SPEED)
+        {
+            let value = if i < n { q[i] } else { qd[i - n] };
+            return Err(Error::Diverged {
+                time: t + dt,
+                detail: format!("state element {i} reached {value:e}"),
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The plant and the buffers of its integrator.
+struct Plant<'a> {
+    model: &'a ArmModel,
+    data: ArmData,
+    actuators: bool,
+    /// Stage accelerations a₁..a₄ and stage states (q, q̇) of RK4.
+    a: [Vec<f64>; 4],
+    stage_q: Vec<f64>,
+    stage_qd: [Vec<f64>; 4],
+}
+
+impl<'a> Plant<'a> {
+    fn new(model: &'a ArmModel, actuators: bool) -> Self {
+        let n = model.dof();
+        let z = || vec![0.0; n];
+        Plant {
+            model,
+            data: ArmData::new(model),
+            actuators,
+            a: [z(), z(), z(), z()],
+            stage_q: z(),
+            stage_qd: [z(), z(), z(), z()],
+        }
+    }
+
+    /// Advance (q, q̇) by `dt` under constant `tau`; returns the acceleration at the start.
+    fn step(
+        &mut self,
+        q: &mut [f64],
+        qd: &mut [f64],
+        tau: &[f64],
+        dt: f64,
+        integrator: Integrator,
+    ) -> Result<&[f64]> {
+        let Plant {
+            model,
+            data,
+            actuators,
+            a,
+            stage_q,
+            stage_qd,
+        } = self;
+        let n = q.len();
+        match integrator {
+            Integrator::SemiImplicitEuler => {
+                forward_dynamics(model, data, q, qd, tau, *actuators, &mut a[0])?;
+                for i in 0..n {
+                    qd[i] += dt * a[0][i];
+                    q[i] += dt * qd[i];
+                }
+            }
+            Integrator::Rk4 => {
+                stage_qd[0].copy_from_slice(qd);
+                forward_dynamics(model, data, q, qd, tau, *actuators, &mut a[0])?;
+                for (s, h) in [(1, 0.5 * dt), (2, 0.5 * dt), (3, dt)] {
+                    for i in 0..n {
+                        stage_q[i] = q[i] + h * stage_qd[s - 1][i];
+                        stage_qd[s][i] = qd[i] + h * a[s - 1][i];
+                    }
+                    let (_, rest) = a.split_at_mut(s);
+                    forward_dynamics(
+                        model,
+                        data,
+                        stage_q,
+                        &stage_qd[s],
+                        tau,
+                        *actuators,
+                        &mut rest[0],
+                    )?;
+                }
+                for i in 0..n {
+                    q[i] += dt / 6.0
+                        * (stage_qd[0][i]
+                            + 2.0 * stage_qd[1][i]
+                            + 2.0 * stage_qd[2][i]
+                            + stage_qd[3][i]);
+                    qd[i] += dt / 6.0 * (a[0][i] + 2.0 * a[1][i] + 2.0 * a[2][i] + a[3][i]);
+                }
+            }
+        }
+        Ok(&self.a[0])
+    }
+}

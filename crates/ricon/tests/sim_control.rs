@@ -1,0 +1,166 @@
+//! Closed-loop simulation: energy conservation with zero torque, computed torque against the
+//! analytic error dynamics, PD + gravity reaching a set-point, divergence reported as such.
+
+use ricon::arm::models::puma560;
+use ricon::control::{ComputedTorque, FeedForward, Pd, PdGravity, Pid};
+use ricon::sim::{simulate, Integrator, SimOptions};
+use ricon::Error;
+
+fn options(dt: f64, integrator: Integrator) -> SimOptions {
+    SimOptions {
+        dt,
+        integrator,
+        torque_limit: None,
+        actuators: false,
+    }
+}
+
+fn hold(q: &[f64], steps: usize) -> (Vec<f64>, Vec<f64>) {
+    let q_ref: Vec<f64> = (0..steps).flat_map(|_| q.iter().copied()).collect();
+    (q_ref, vec![0.0; steps * q.len()])
+}
+
+#[test]
+fn zero_torque_conserves_energy_to_integrator_accuracy() {
+    let puma = puma560();
+    let steps = 1000;
+    let (q_ref, zeros) = hold(&[0.0; 6], steps);
+    let mut free = Pd::new(&[0.0; 6], &[0.0; 6]).unwrap();
+    let q0 = [0.3, 0.5, -0.4, 0.2, 0.8, -0.1];
+    for (integrator, dt, tol) in [
+        (Integrator::Rk4, 1e-3, 1e-6),
+        (Integrator::SemiImplicitEuler, 1e-4, 1e-2),
+    ] {
+        let res = simulate(
+            &puma,
+            &mut free,
+            &q_ref,
+            &zeros,
+            &zeros,
+            &q0,
+            &[0.0; 6],
+            &options(dt, integrator),
+        )
+        .unwrap();
+        let e0 = res.energy[0];
+        let drift = res
+            .energy
+            .iter()
+            .map(|e| (e - e0).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            drift < tol * e0.abs().max(1.0),
+            "{integrator:?}: energy drift {drift:e} of {e0}"
+        );
+        assert!(
+            res.q.iter().any(|&x| (x - 0.3).abs() > 1e-3),
+            "the arm should fall"
+        );
+    }
+}
+
+#[test]
+fn computed_torque_with_the_exact_model_follows_the_error_dynamics() {
+    // Critically damped: ë + 2ωė + ω²e = 0 gives e(t) = (e0 + ω e0 t) e^{−ωt} from rest.
+    let puma = puma560();
+    let omega = 10.0;
+    let (kp, kd) = ([omega * omega; 6], [2.0 * omega; 6]);
+    let mut ct = ComputedTorque::new(puma560(), &kp, &kd, false).unwrap();
+    let target = [0.2, 0.6, -0.3, 0.4, 0.5, 0.1];
+    let steps = 1000;
+    let dt = 1e-3;
+    let (q_ref, zeros) = hold(&target, steps);
+    let q0 = [0.0; 6];
+    let res = simulate(
+        &puma,
+        &mut ct,
+        &q_ref,
+        &zeros,
+        &zeros,
+        &q0,
+        &[0.0; 6],
+        &options(dt, Integrator::Rk4),
+    )
+    .unwrap();
+    for k in (0..steps).step_by(50) {
+        let t = res.t[k];
+        for (j, &e0) in target.iter().enumerate() {
+            let expected = (e0 + omega * e0 * t) * (-omega * t).exp();
+            // The controller holds its torque over each 1 ms step: a deviation of order ω·dt·e0.
+            let got = res.error[k * 6 + j];
+            assert!((got - expected).abs() < 2e-2 * e0.abs(), "t {t} joint {j}");
+        }
+    }
+}
+
+#[test]
+fn pd_with_gravity_compensation_reaches_a_set_point() {
+    // Gains near critical damping for each joint's own inertia (the rigid wrist is light: about
+    // 4e-5 kg·m² about axis 6), so the closed loop stays well inside RK4's stability at 1 kHz.
+    let kp = [200.0, 400.0, 200.0, 2.0, 2.0, 0.2];
+    let kd = [45.0, 80.0, 18.0, 0.15, 0.063, 0.006];
+    let ki = [100.0, 400.0, 100.0, 0.5, 0.5, 0.05];
+    let puma = puma560();
+    let target = [0.5, 0.4, -0.6, 0.3, -0.4, 0.2];
+    let steps = 6000;
+    let (q_ref, zeros) = hold(&target, steps);
+    let run = |controller: &mut dyn ricon::control::ArmController| {
+        let opts = options(1e-3, Integrator::Rk4);
+        simulate(
+            &puma, controller, &q_ref, &zeros, &zeros, &[0.0; 6], &[0.0; 6], &opts,
+        )
+        .unwrap()
+    };
+    let last = |res: &ricon::sim::SimResult| res.error[(steps - 1) * 6..].to_vec();
+    let with_gravity = last(&run(&mut PdGravity::new(puma560(), &kp, &kd).unwrap()));
+    assert!(
+        with_gravity.iter().all(|e| e.abs() < 1e-3),
+        "{with_gravity:?}"
+    );
+    // Plain PD keeps the steady-state error g/Kp; PID integrates it away.
+    let plain = last(&run(&mut Pd::new(&kp, &kd).unwrap()));
+    assert!(plain[1].abs() > 1e-2, "{plain:?}");
+    let integral = last(&run(&mut Pid::new(&kp, &ki, &kd).unwrap()));
+    assert!(integral[1].abs() < 1e-2, "{integral:?}");
+    // Feed-forward of the exact model torque at the set-point is gravity compensation at q_d.
+    let ff = last(&run(
+        &mut FeedForward::new(puma560(), &kp, &kd, false).unwrap()
+    ));
+    assert!(ff.iter().all(|e| e.abs() < 1e-3), "{ff:?}");
+}
+
+#[test]
+fn divergence_is_reported_with_its_time() {
+    let puma = puma560();
+    let mut wild = Pd::new(&[1e9; 6], &[0.0; 6]).unwrap();
+    let (q_ref, zeros) = hold(&[0.5; 6], 2000);
+    let e = simulate(
+        &puma,
+        &mut wild,
+        &q_ref,
+        &zeros,
+        &zeros,
+        &[0.0; 6],
+        &[0.0; 6],
+        &options(1e-2, Integrator::SemiImplicitEuler),
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::Diverged { .. }), "{e}");
+    assert!(
+        e.to_string().starts_with("simulation diverged at t = "),
+        "{e}"
+    );
+    assert!(Pd::new(&[-1.0; 6], &[0.0; 6]).is_err());
+    let mut pd = Pd::new(&[1.0; 6], &[0.0; 6]).unwrap();
+    assert!(simulate(
+        &puma,
+        &mut pd,
+        &q_ref,
+        &zeros,
+        &zeros,
+        &[0.0; 6],
+        &[0.0; 6],
+        &options(0.0, Integrator::Rk4)
+    )
+    .is_err());
+}
