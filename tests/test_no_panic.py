@@ -72,6 +72,12 @@ def entry_points():
         "coriolis_matrix": lambda a, b: puma.coriolis_matrix(a, b),
         "gravity_torque": puma.gravity_torque,
         "energy": lambda a, b: puma.energy(a, b),
+        "simulate": lambda a, b: ricon.sim.simulate(
+            puma, ricon.control.PD(a, b), a, dt=1e-3, t_end=0.01
+        ),
+        "controller_step": lambda a, b: ricon.control.PD(np.ones(6), np.ones(6)).step(
+            0.0, 1e-3, a, b, a, b, a
+        ),
         "check_limits": puma.check_limits,
         "link": lambda a, b: ricon.Link("revolute", convention="placement", origin=a, axis=b),
         "arm": lambda a, b: ricon.ArmModel([ricon.Link()], base=a, tool=b),

@@ -6,16 +6,18 @@ dimension is the batch. SI units and radians throughout. Importing ricon imports
 library; :mod:`ricon.plot` and the report load matplotlib when used.
 """
 
-from ricon import exceptions, models, transforms
+from ricon import control, exceptions, models, sim, transforms
 from ricon._ricon import ArmModel, IKSolution, Link, __version__, sr_inverse
 
 __all__ = [
     "ArmModel",
+    "control",
     "IKSolution",
     "Link",
     "__version__",
     "exceptions",
     "models",
+    "sim",
     "sr_inverse",
     "transforms",
 ]

@@ -153,6 +153,59 @@ class ArmModel:
         residuals: bool = True,
     ) -> Any: ...
 
+@final
+class Controller:
+    def step(
+        self,
+        t: float,
+        dt: float,
+        q: ArrayLike,
+        qd: ArrayLike,
+        q_d: ArrayLike,
+        qd_d: ArrayLike,
+        qdd_d: ArrayLike,
+    ) -> F64: ...
+    def reset(self) -> None: ...
+
+def PD(kp: ArrayLike, kd: ArrayLike, dof: int | None = None) -> Controller: ...
+def PID(kp: ArrayLike, ki: ArrayLike, kd: ArrayLike, dof: int | None = None) -> Controller: ...
+def PDGravity(model: ArmModel, kp: ArrayLike, kd: ArrayLike) -> Controller: ...
+def ComputedTorque(
+    model: ArmModel, kp: ArrayLike, kd: ArrayLike, actuators: bool = False
+) -> Controller: ...
+def FeedForward(
+    model: ArmModel, kp: ArrayLike, kd: ArrayLike, actuators: bool = False
+) -> Controller: ...
+
+@final
+class SimResult:
+    @property
+    def t(self) -> F64: ...
+    @property
+    def q(self) -> F64: ...
+    @property
+    def qd(self) -> F64: ...
+    @property
+    def qdd(self) -> F64: ...
+    @property
+    def tau(self) -> F64: ...
+    @property
+    def error(self) -> F64: ...
+    @property
+    def energy(self) -> F64: ...
+
+def simulate(
+    robot: ArmModel,
+    controller: Any,
+    reference: Any,
+    dt: float,
+    t_end: float | None = None,
+    method: str = "rk4",
+    torque_limit: ArrayLike | None = None,
+    actuators: bool = False,
+    q0: ArrayLike | None = None,
+    qd0: ArrayLike | None = None,
+) -> SimResult: ...
 def sr_inverse(jacobian: ArrayLike, k0: float, w0: float) -> tuple[F64, float]: ...
 def puma560() -> ArmModel: ...
 def trans(

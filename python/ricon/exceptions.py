@@ -45,6 +45,10 @@ class ConvergenceError(RiconError):
     """An iterative method did not converge."""
 
 
+class DivergenceError(RiconError):
+    """A simulation left the finite range; the message gives the time and the state."""
+
+
 __all__ = [
     "RiconError",
     "ShapeError",
@@ -56,4 +60,5 @@ __all__ = [
     "SingularError",
     "ModelError",
     "ConvergenceError",
+    "DivergenceError",
 ]

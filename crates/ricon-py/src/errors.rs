@@ -16,6 +16,7 @@ fn class_name(e: &ricon::Error) -> &'static str {
         Unreachable { .. } => "UnreachableError",
         Singular { .. } => "SingularError",
         Model { .. } => "ModelError",
+        Diverged { .. } => "DivergenceError",
         _ => "RiconError",
     }
 }

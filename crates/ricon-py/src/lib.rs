@@ -1,10 +1,12 @@
 //! Python bindings of ricon: numpy conversion, error mapping and thin wrappers; no maths here.
 
 mod arm;
+mod control;
 mod convert;
 mod dynamics;
 mod errors;
 mod models;
+mod sim;
 mod transforms;
 
 use pyo3::prelude::*;
@@ -18,6 +20,18 @@ fn _ricon(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<arm::PyIkSolution>()?;
     m.add_function(wrap_pyfunction!(arm::sr_inverse, m)?)?;
     m.add_function(wrap_pyfunction!(models::puma560, m)?)?;
+    m.add_class::<control::PyController>()?;
+    for f in [
+        wrap_pyfunction!(control::pd, m)?,
+        wrap_pyfunction!(control::pid, m)?,
+        wrap_pyfunction!(control::pd_gravity, m)?,
+        wrap_pyfunction!(control::computed_torque, m)?,
+        wrap_pyfunction!(control::feed_forward, m)?,
+        wrap_pyfunction!(sim::simulate, m)?,
+    ] {
+        m.add_function(f)?;
+    }
+    m.add_class::<sim::PySimResult>()?;
     transforms::register(m)?;
     Ok(())
 }

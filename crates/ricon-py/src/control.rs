@@ -1,0 +1,207 @@
+//! `ricon.control`: the arm controllers, each usable in `ricon.sim.simulate` or stepped directly.
+
+use std::sync::Mutex;
+
+use numpy::{PyArray1, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use ricon::control::{self as ctl, ArmController, Setpoint};
+
+use crate::arm::PyArmModel;
+use crate::convert::input;
+use crate::errors::{raise, IntoPy};
+
+/// A controller built in Rust, shared behind a lock so Python can step it or hand it to the
+/// simulator.
+#[pyclass(name = "Controller", module = "ricon.control", frozen)]
+pub struct PyController {
+    pub(crate) inner: Mutex<Box<dyn ArmController>>,
+    pub(crate) dof: usize,
+    name: &'static str,
+}
+
+fn vector(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    let a = input(obj, name)?;
+    Ok(a.as_slice()?.to_vec())
+}
+
+impl PyController {
+    fn wrap(controller: impl ArmController + 'static, dof: usize, name: &'static str) -> Self {
+        PyController {
+            inner: Mutex::new(Box::new(controller)),
+            dof,
+            name,
+        }
+    }
+}
+
+#[pymethods]
+impl PyController {
+    /// Joint torques (n,) for the measured (q, qd) at time t and the set-point (q_d, qd_d,
+    /// qdd_d); dt is the control period, used by integral action.
+    #[allow(clippy::too_many_arguments)]
+    fn step<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        dt: f64,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        q_d: &Bound<'py, PyAny>,
+        qd_d: &Bound<'py, PyAny>,
+        qdd_d: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let n = self.dof;
+        let args = [
+            (q, "q"),
+            (qd, "qd"),
+            (q_d, "q_d"),
+            (qd_d, "qd_d"),
+            (qdd_d, "qdd_d"),
+        ];
+        let v = args
+            .iter()
+            .map(|(a, name)| vector(a, name))
+            .collect::<PyResult<Vec<_>>>()?;
+        for ((_, name), x) in args.iter().zip(&v) {
+            ricon::error::check_vector("value", x, n).map_err(|_| {
+                raise(
+                    "ShapeError",
+                    format!("{name}: expected {n} finite values, got {x:?}"),
+                )
+            })?;
+        }
+        let mut tau = vec![0.0; n];
+        let r = Setpoint {
+            q: &v[2],
+            qd: &v[3],
+            qdd: &v[4],
+        };
+        self.inner
+            .lock()
+            .expect("controller lock")
+            .step(t, dt, &v[0], &v[1], &r, &mut tau)
+            .py_err()?;
+        Ok(PyArray1::from_vec(py, tau))
+    }
+
+    /// Forget integral state.
+    fn reset(&self) {
+        self.inner.lock().expect("controller lock").reset();
+    }
+
+    fn __repr__(&self) -> String {
+        format!("{}(dof={})", self.name, self.dof)
+    }
+}
+
+fn gains(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>> {
+    // A scalar gain applies to every joint.
+    if let Ok(g) = obj.extract::<f64>() {
+        return Ok(vec![g; n]);
+    }
+    vector(obj, name)
+}
+
+/// The joint count implied by the gains, or `dof` when they are scalars.
+fn dof_of(kp: &Bound<'_, PyAny>, dof: Option<usize>) -> PyResult<usize> {
+    match (dof, kp.extract::<f64>().is_ok()) {
+        (Some(n), _) => Ok(n),
+        (None, false) => Ok(input(kp, "kp")?.len()),
+        (None, true) => Err(raise(
+            "ArgumentError",
+            "dof: give the number of joints when the gains are scalars".into(),
+        )),
+    }
+}
+
+/// Independent-joint PD: τ = Kp·e + Kd·ė with e = q_d − q (gains per joint, or one for all).
+#[pyfunction]
+#[pyo3(name = "PD", signature = (kp, kd, dof=None))]
+pub fn pd(
+    kp: &Bound<'_, PyAny>,
+    kd: &Bound<'_, PyAny>,
+    dof: Option<usize>,
+) -> PyResult<PyController> {
+    let n = dof_of(kp, dof)?;
+    let c = ctl::Pd::new(&gains(kp, "kp", n)?, &gains(kd, "kd", n)?).py_err()?;
+    Ok(PyController::wrap(c, n, "PD"))
+}
+
+/// Independent-joint PID: τ = Kp·e + Ki·∫e dt + Kd·ė.
+#[pyfunction]
+#[pyo3(name = "PID", signature = (kp, ki, kd, dof=None))]
+pub fn pid(
+    kp: &Bound<'_, PyAny>,
+    ki: &Bound<'_, PyAny>,
+    kd: &Bound<'_, PyAny>,
+    dof: Option<usize>,
+) -> PyResult<PyController> {
+    let n = dof_of(kp, dof)?;
+    let c = ctl::Pid::new(
+        &gains(kp, "kp", n)?,
+        &gains(ki, "ki", n)?,
+        &gains(kd, "kd", n)?,
+    )
+    .py_err()?;
+    Ok(PyController::wrap(c, n, "PID"))
+}
+
+/// PD with gravity compensation from `model`: τ = Kp·e + Kd·ė + ĝ(q).
+#[pyfunction]
+#[pyo3(name = "PDGravity")]
+pub fn pd_gravity(
+    model: &PyArmModel,
+    kp: &Bound<'_, PyAny>,
+    kd: &Bound<'_, PyAny>,
+) -> PyResult<PyController> {
+    let n = model.model.dof();
+    let c = ctl::PdGravity::new(
+        model.model.clone(),
+        &gains(kp, "kp", n)?,
+        &gains(kd, "kd", n)?,
+    )
+    .py_err()?;
+    Ok(PyController::wrap(c, n, "PDGravity"))
+}
+
+/// Computed torque with `model` (exact, or with parameter errors): τ = M̂(q̈_d + Kd·ė + Kp·e) +
+/// Ĉq̇ + ĝ.
+#[pyfunction]
+#[pyo3(name = "ComputedTorque", signature = (model, kp, kd, actuators=false))]
+pub fn computed_torque(
+    model: &PyArmModel,
+    kp: &Bound<'_, PyAny>,
+    kd: &Bound<'_, PyAny>,
+    actuators: bool,
+) -> PyResult<PyController> {
+    let n = model.model.dof();
+    let c = ctl::ComputedTorque::new(
+        model.model.clone(),
+        &gains(kp, "kp", n)?,
+        &gains(kd, "kd", n)?,
+        actuators,
+    )
+    .py_err()?;
+    Ok(PyController::wrap(c, n, "ComputedTorque"))
+}
+
+/// Feed-forward of `model`'s torque for the desired motion plus PD: τ = τ̂(q_d, q̇_d, q̈_d) +
+/// Kp·e + Kd·ė.
+#[pyfunction]
+#[pyo3(name = "FeedForward", signature = (model, kp, kd, actuators=false))]
+pub fn feed_forward(
+    model: &PyArmModel,
+    kp: &Bound<'_, PyAny>,
+    kd: &Bound<'_, PyAny>,
+    actuators: bool,
+) -> PyResult<PyController> {
+    let n = model.model.dof();
+    let c = ctl::FeedForward::new(
+        model.model.clone(),
+        &gains(kp, "kp", n)?,
+        &gains(kd, "kd", n)?,
+        actuators,
+    )
+    .py_err()?;
+    Ok(PyController::wrap(c, n, "FeedForward"))
+}

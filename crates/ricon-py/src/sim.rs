@@ -1,0 +1,243 @@
+//! `ricon.sim`: closed-loop simulation with the whole loop in Rust.
+
+use numpy::{PyArray1, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::{PyList, PyTuple};
+use ricon::control::{ArmController, Setpoint};
+use ricon::sim::{self, Integrator, SimOptions};
+
+use crate::arm::PyArmModel;
+use crate::control::PyController;
+use crate::convert::input;
+use crate::errors::{raise, IntoPy};
+
+/// Samples of a simulation, one per control step: t (K,), and q, qd, qdd, tau, error (q_d − q)
+/// of shape (K, n); energy (K,) is T + V of the rigid arm.
+#[pyclass(name = "SimResult", module = "ricon.sim", frozen, get_all)]
+pub struct PySimResult {
+    t: Py<PyAny>,
+    q: Py<PyAny>,
+    qd: Py<PyAny>,
+    qdd: Py<PyAny>,
+    tau: Py<PyAny>,
+    error: Py<PyAny>,
+    energy: Py<PyAny>,
+}
+
+#[pymethods]
+impl PySimResult {
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let t = self.t.bind(py).len()?;
+        Ok(format!("SimResult({t} samples)"))
+    }
+}
+
+/// A Python callable `f(t, q, qd, q_d, qd_d, qdd_d) -> tau` as a controller.
+struct Callback(Py<PyAny>);
+
+impl ArmController for Callback {
+    fn step(
+        &mut self,
+        t: f64,
+        _dt: f64,
+        q: &[f64],
+        qd: &[f64],
+        r: &Setpoint<'_>,
+        tau: &mut [f64],
+    ) -> ricon::Result<()> {
+        Python::attach(|py| {
+            let arrays = [q, qd, r.q, r.qd, r.qdd].map(|v| PyArray1::from_slice(py, v));
+            let out = self.0.bind(py).call1((
+                t, &arrays[0], &arrays[1], &arrays[2], &arrays[3], &arrays[4],
+            ));
+            let values: Vec<f64> =
+                out.and_then(|o| o.extract())
+                    .map_err(|e| ricon::Error::InvalidArgument {
+                        arg: "controller",
+                        expected: format!("a callable returning {} torques", tau.len()),
+                        got: e.to_string(),
+                    })?;
+            ricon::error::check_vector("controller", &values, tau.len())?;
+            tau.copy_from_slice(&values);
+            Ok(())
+        })
+    }
+}
+
+/// The reference as K rows of q, q̇, q̈: a set-point (n,) held for `t_end`, or a tuple of 1–3
+/// arrays (K, n) sampled every dt (missing rates are zero).
+fn reference_rows(
+    r: &Bound<'_, PyAny>,
+    n: usize,
+    dt: f64,
+    t_end: Option<f64>,
+) -> PyResult<[Vec<f64>; 3]> {
+    let parts: Vec<Bound<'_, PyAny>> = if let Ok(t) = r.cast::<PyTuple>() {
+        t.iter().collect()
+    } else if let Ok(l) = r.cast::<PyList>() {
+        l.iter().collect()
+    } else {
+        vec![r.clone()]
+    };
+    if parts.is_empty() || parts.len() > 3 {
+        return Err(raise(
+            "ArgumentError",
+            format!(
+                "reference: expected q, (q,), (q, qd) or (q, qd, qdd), got {} parts",
+                parts.len()
+            ),
+        ));
+    }
+    let first = input(&parts[0], "reference")?;
+    if first.shape() == [n] {
+        let Some(t_end) = t_end.filter(|t| t.is_finite() && *t > 0.0) else {
+            return Err(raise(
+                "ArgumentError",
+                "t_end: a set-point reference needs a finite duration t_end > 0 s".into(),
+            ));
+        };
+        let steps = (t_end / dt).round().max(1.0) as usize;
+        let q: Vec<f64> = (0..steps)
+            .flat_map(|_| first.as_slice().unwrap_or(&[]).to_vec())
+            .collect();
+        let zeros = vec![0.0; steps * n];
+        return Ok([q, zeros.clone(), zeros]);
+    }
+    let shape = first.shape().to_vec();
+    if shape.len() != 2 || shape[1] != n {
+        return Err(raise(
+            "ShapeError",
+            format!("reference: expected shape ({n},) or (K, {n}), got {shape:?}"),
+        ));
+    }
+    let mut out = [
+        first.as_slice()?.to_vec(),
+        vec![0.0; shape[0] * n],
+        vec![0.0; shape[0] * n],
+    ];
+    for (k, part) in parts.iter().enumerate().skip(1) {
+        let a = input(part, ["reference q", "reference qd", "reference qdd"][k])?;
+        if a.shape() != shape.as_slice() {
+            return Err(raise(
+                "ShapeError",
+                format!(
+                    "reference part {k}: expected shape {shape:?}, got {:?}",
+                    a.shape()
+                ),
+            ));
+        }
+        out[k] = a.as_slice()?.to_vec();
+    }
+    Ok(out)
+}
+
+fn array<'py>(py: Python<'py>, v: Vec<f64>, n: Option<usize>) -> PyResult<Py<PyAny>> {
+    let a = PyArray1::from_vec(py, v);
+    Ok(match n {
+        None => a.into_any().unbind(),
+        Some(n) => {
+            let rows = a.len() / n;
+            a.reshape([rows, n])?.into_any().unbind()
+        }
+    })
+}
+
+/// Simulate `robot` under `controller` (a ricon.control controller, run entirely in Rust, or a
+/// Python callable f(t, q, qd, q_d, qd_d, qdd_d) -> tau) along `reference`, one control step of
+/// `dt` seconds per reference row. `method` is "rk4" or "euler" (semi-implicit); `torque_limit`
+/// clamps |τ|; `actuators` puts the drive model in the plant. Raises DivergenceError, with the
+/// time, if the run blows up.
+#[pyfunction]
+#[pyo3(signature = (robot, controller, reference, dt, t_end=None, method="rk4", torque_limit=None, actuators=false, q0=None, qd0=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate(
+    py: Python<'_>,
+    robot: &PyArmModel,
+    controller: &Bound<'_, PyAny>,
+    reference: &Bound<'_, PyAny>,
+    dt: f64,
+    t_end: Option<f64>,
+    method: &str,
+    torque_limit: Option<&Bound<'_, PyAny>>,
+    actuators: bool,
+    q0: Option<&Bound<'_, PyAny>>,
+    qd0: Option<&Bound<'_, PyAny>>,
+) -> PyResult<PySimResult> {
+    let model = &robot.model;
+    let n = model.dof();
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(raise(
+            "ArgumentError",
+            format!("dt: expected a finite time step > 0 s, got {dt}"),
+        ));
+    }
+    let integrator = match method {
+        "rk4" => Integrator::Rk4,
+        "euler" => Integrator::SemiImplicitEuler,
+        other => {
+            return Err(raise(
+                "ArgumentError",
+                format!("method: expected \"rk4\" or \"euler\", got {other:?}"),
+            ))
+        }
+    };
+    let [q_ref, qd_ref, qdd_ref] = reference_rows(reference, n, dt, t_end)?;
+    let start =
+        |obj: Option<&Bound<'_, PyAny>>, name: &str, default: &[f64]| -> PyResult<Vec<f64>> {
+            match obj {
+                None => Ok(default.to_vec()),
+                Some(o) => Ok(input(o, name)?.as_slice()?.to_vec()),
+            }
+        };
+    let q0 = start(q0, "q0", &q_ref[..n])?;
+    let qd0 = start(qd0, "qd0", &qd_ref[..n])?;
+    let torque_limit = match torque_limit {
+        None => None,
+        Some(l) => Some(input(l, "torque_limit")?.as_slice()?.to_vec()),
+    };
+    let options = SimOptions {
+        dt,
+        integrator,
+        torque_limit,
+        actuators,
+    };
+    let result = if let Ok(c) = controller.cast::<PyController>() {
+        let c = c.get();
+        if c.dof != n {
+            return Err(raise(
+                "ArgumentError",
+                format!("controller: built for {} joints, the robot has {n}", c.dof),
+            ));
+        }
+        let mut guard = c.inner.lock().expect("controller lock");
+        let ctrl: &mut dyn ArmController = &mut **guard;
+        py.detach(|| sim::simulate(model, ctrl, &q_ref, &qd_ref, &qdd_ref, &q0, &qd0, &options))
+    } else if controller.is_callable() {
+        let mut callback = Callback(controller.clone().unbind());
+        sim::simulate(
+            model,
+            &mut callback,
+            &q_ref,
+            &qd_ref,
+            &qdd_ref,
+            &q0,
+            &qd0,
+            &options,
+        )
+    } else {
+        return Err(raise(
+            "ArgumentError",
+            "controller: expected a ricon.control controller or a callable".into(),
+        ));
+    }
+    .py_err()?;
+    Ok(PySimResult {
+        t: array(py, result.t, None)?,
+        q: array(py, result.q, Some(n))?,
+        qd: array(py, result.qd, Some(n))?,
+        qdd: array(py, result.qdd, Some(n))?,
+        tau: array(py, result.tau, Some(n))?,
+        error: array(py, result.error, Some(n))?,
+        energy: array(py, result.energy, None)?,
+    })
+}

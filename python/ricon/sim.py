@@ -1,0 +1,13 @@
+"""Closed-loop simulation of an arm under a controller, the whole loop in Rust.
+
+``simulate(robot, controller, reference, dt, ...)`` samples the controller once per step of ``dt``
+seconds (holding its torque over the step, as a digital controller does) and integrates the plant
+M(q)q̈ + C(q, q̇)q̇ + g(q) = τ by RK4 (``method="rk4"``) or semi-implicit Euler (``"euler"``).
+``reference`` is a set-point (n,) held for ``t_end`` seconds, or ``(q, qd, qdd)`` sampled every
+``dt`` as (K, n) arrays. The result is a ``SimResult`` with t, q, qd, qdd, tau, error and energy.
+A run that blows up raises ``ricon.exceptions.DivergenceError`` with the time.
+"""
+
+from ricon._ricon import SimResult, simulate
+
+__all__ = ["SimResult", "simulate"]

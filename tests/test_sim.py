@@ -1,0 +1,97 @@
+"""ricon.sim and ricon.control from Python."""
+
+import numpy as np
+import pytest
+
+from ricon import control, sim
+from ricon.exceptions import ArgumentError, DivergenceError, ShapeError
+
+KP = np.array([200.0, 400.0, 200.0, 2.0, 2.0, 0.2])
+KD = np.array([45.0, 80.0, 18.0, 0.15, 0.063, 0.006])
+
+
+def test_computed_torque_follows_the_error_dynamics(puma):
+    w = 10.0
+    ct = control.ComputedTorque(puma, w * w, 2 * w)
+    target = np.array([0.2, 0.6, -0.3, 0.4, 0.5, 0.1])
+    res = sim.simulate(puma, ct, target, dt=1e-3, t_end=1.0, q0=np.zeros(6))
+    assert res.q.shape == (1000, 6) and res.t.shape == (1000,)
+    expected = (target + w * target * res.t[:, None]) * np.exp(-w * res.t[:, None])
+    assert np.abs(res.error - expected).max() < 2e-2 * np.abs(target).max()
+
+
+def test_set_point_controllers(puma):
+    target = np.array([0.5, 0.4, -0.6, 0.3, -0.4, 0.2])
+    runs = {
+        "pd+g": control.PDGravity(puma, KP, KD),
+        "pd": control.PD(KP, KD),
+        "pid": control.PID(KP, [100, 400, 100, 0.5, 0.5, 0.05], KD),
+    }
+    final = {
+        k: sim.simulate(puma, c, target, dt=1e-3, t_end=6.0, q0=np.zeros(6)).error[-1]
+        for k, c in runs.items()
+    }
+    assert np.abs(final["pd+g"]).max() < 1e-3
+    assert abs(final["pd"][1]) > 1e-2 and abs(final["pid"][1]) < 1e-2
+
+
+def test_python_callable_controller_matches_the_built_in(puma):
+    pd = control.PD(KP, KD)
+
+    def py_pd(t, q, qd, q_d, qd_d, qdd_d):
+        return KP * (q_d - q) + KD * (qd_d - qd)
+
+    a = sim.simulate(puma, pd, puma.qn, dt=1e-3, t_end=0.2, q0=np.zeros(6))
+    b = sim.simulate(puma, py_pd, puma.qn, dt=1e-3, t_end=0.2, q0=np.zeros(6))
+    np.testing.assert_allclose(a.q, b.q, atol=1e-12)
+    np.testing.assert_allclose(
+        pd.step(0.0, 1e-3, np.zeros(6), np.zeros(6), puma.qn, np.zeros(6), np.zeros(6)),
+        KP * puma.qn,
+    )
+
+
+def test_torque_limits_and_energy(puma):
+    res = sim.simulate(
+        puma,
+        control.PD(KP, KD),
+        puma.qn,
+        dt=1e-3,
+        t_end=0.5,
+        q0=np.zeros(6),
+        torque_limit=np.full(6, 5.0),
+    )
+    assert np.abs(res.tau).max() <= 5.0
+    free = sim.simulate(
+        puma, control.PD(0.0, 0.0, dof=6), np.zeros(6), dt=1e-3, t_end=1.0, q0=puma.qn
+    )
+    assert np.ptp(free.energy) < 1e-6 * max(1.0, abs(free.energy[0]))
+
+
+def test_bad_input(puma):
+    with pytest.raises(DivergenceError, match="diverged at t ="):
+        sim.simulate(
+            puma, control.PD(1e9, 0.0, dof=6), np.full(6, 0.5), dt=1e-2, t_end=20.0, method="euler"
+        )
+    with pytest.raises(ArgumentError, match="t_end"):
+        sim.simulate(puma, control.PD(KP, KD), puma.qn, dt=1e-3)
+    with pytest.raises(ArgumentError, match="method"):
+        sim.simulate(puma, control.PD(KP, KD), puma.qn, dt=1e-3, t_end=1.0, method="rk45")
+    with pytest.raises(ArgumentError, match="dt"):
+        sim.simulate(puma, control.PD(KP, KD), puma.qn, dt=0.0, t_end=1.0)
+    with pytest.raises(ShapeError):
+        sim.simulate(puma, control.PD(KP, KD), np.zeros((10, 5)), dt=1e-3)
+    with pytest.raises(ArgumentError, match="joints"):
+        sim.simulate(puma, control.PD([1.0, 1.0], [1.0, 1.0]), puma.qn, dt=1e-3, t_end=1.0)
+    with pytest.raises(ArgumentError, match="dof"):
+        control.PD(1.0, 1.0)
+    with pytest.raises(ArgumentError, match="≥ 0"):
+        control.PD(-np.ones(6), np.ones(6))
+
+
+def test_a_sampled_reference_drives_the_run(puma):
+    q = np.linspace(puma.qz, puma.qn, 2000)
+    qd = np.gradient(q, 1e-3, axis=0)
+    res = sim.simulate(puma, control.ComputedTorque(puma, 100.0, 20.0), (q, qd), dt=1e-3)
+    assert res.q.shape == (2000, 6)
+    np.testing.assert_allclose(res.q[0], puma.qz)
+    assert np.abs(res.error).max() < 0.05
