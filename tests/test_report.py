@@ -13,12 +13,13 @@ def test_demo_writes_the_report(tmp_path):
         check=True,
     )
     assert "report written to" in run.stdout and "Kinematics of the PUMA 560" in run.stdout
-    assert "Dynamics of the PUMA 560" in run.stdout
+    assert "Dynamics and control of the PUMA 560" in run.stdout
     index = (out / "index.html").read_text()
     pngs = sorted(p.name for p in out.glob("*.png"))
     assert pngs == [
         "dynamics_gravity.png",
         "dynamics_mass_condition.png",
+        "dynamics_tracking.png",
         "kinematics_configurations.png",
         "kinematics_ik_branches.png",
         "kinematics_wrist_singularity.png",

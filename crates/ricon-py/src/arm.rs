@@ -488,6 +488,14 @@ impl PyArmModel {
         format!("<pre>{text}</pre>")
     }
 
+    /// A copy with every link mass and inertia multiplied by `factor`, e.g. a controller's model
+    /// with parameter errors.
+    fn with_scaled_masses(&self, factor: f64) -> PyResult<Self> {
+        Ok(Self::from_model(
+            self.model.with_scaled_masses(factor).py_err()?,
+        ))
+    }
+
     /// Raise JointLimitError if any joint of q (n,) is outside its limits.
     fn check_limits(&self, q: &Bound<'_, PyAny>) -> PyResult<()> {
         let q = small_vector(q, "q", self.model.dof())?;

@@ -1,5 +1,6 @@
-"""Dynamics chapter: PUMA 560 gravity torques and mass-matrix conditioning over joints 2 and 3,
-with a live check of the equations of motion."""
+"""Dynamics and control chapter: PUMA 560 gravity torques and mass-matrix conditioning over joints
+2 and 3, a live check of the equations of motion, and trajectory tracking by PD, PD + gravity and
+computed torque (exact and with mass errors)."""
 
 from __future__ import annotations
 
@@ -10,8 +11,8 @@ import numpy as np
 import ricon
 from ricon.report import Chapter, Context, Section
 
-TITLE = "Dynamics of the PUMA 560"
-STEPS = 2
+TITLE = "Dynamics and control of the PUMA 560"
+STEPS = 3
 GRID = 121
 
 
@@ -114,4 +115,75 @@ def build(ctx: Context) -> Chapter:
     gravity, g_summary = gravity_section(ctx, puma)
     conditioning, c_summary = conditioning_section(ctx, puma)
     check, check_summary = equations_check(puma)
-    return Chapter(TITLE, [gravity, conditioning, check], [g_summary, c_summary, *check_summary])
+    tracking, t_summary = tracking_section(ctx, puma)
+    sections = [gravity, conditioning, check, tracking]
+    return Chapter(TITLE, sections, [g_summary, c_summary, *check_summary, *t_summary])
+
+
+def quintic(q0: np.ndarray, q1: np.ndarray, duration: float, dt: float, hold: float):
+    """Rest-to-rest quintic blend from q0 to q1, then held: (t, q, qd, qdd) sampled every dt."""
+    t = np.arange(0.0, duration + hold, dt)
+    s = np.clip(t / duration, 0.0, 1.0)[:, None]
+    d = (q1 - q0)[None, :]
+    q = q0 + d * (10 * s**3 - 15 * s**4 + 6 * s**5)
+    qd = d * (30 * s**2 - 60 * s**3 + 30 * s**4) / duration
+    qdd = d * (60 * s - 180 * s**2 + 120 * s**3) / duration**2
+    return t, q, qd, qdd
+
+
+def tracking_section(ctx: Context, puma: ricon.ArmModel) -> tuple[Section, list[str]]:
+    import matplotlib.pyplot as plt
+
+    from ricon import control, sim
+
+    t, q, qd, qdd = quintic(np.zeros(6), puma.qn, duration=2.0, dt=1e-3, hold=0.5)
+    kp = np.array([200.0, 400.0, 200.0, 2.0, 2.0, 0.2])
+    kd = np.array([45.0, 80.0, 18.0, 0.15, 0.063, 0.006])
+    wrong = puma.with_scaled_masses(1.2)
+    controllers = {
+        "PD": control.PD(kp, kd),
+        "PD + gravity": control.PDGravity(puma, kp, kd),
+        "computed torque": control.ComputedTorque(puma, 400.0, 40.0),
+        "computed torque, +20 % mass": control.ComputedTorque(wrong, 400.0, 40.0),
+    }
+    start = time.perf_counter()
+    runs = {name: sim.simulate(puma, c, (q, qd, qdd), dt=1e-3) for name, c in controllers.items()}
+    seconds = time.perf_counter() - start
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.5))
+    for name, res in runs.items():
+        for ax, j in zip(axes[:2], (1, 2), strict=True):
+            ax.semilogy(res.t, np.abs(res.error[:, j]) + 1e-12, label=name)
+    rms = {name: np.sqrt(np.mean(res.error**2, axis=0)) for name, res in runs.items()}
+    names = list(rms)
+    axes[2].bar(names, [np.linalg.norm(rms[n]) for n in names], color=[f"C{i}" for i in range(4)])
+    axes[2].set_yscale("log")
+    axes[2].tick_params(axis="x", rotation=20, labelsize=8)
+    for ax, title in zip(
+        axes,
+        ("|error| of joint 2 (rad)", "|error| of joint 3 (rad)", "RMS error, all joints (rad)"),
+        strict=True,
+    ):
+        ax.set_title(title, fontsize=10)
+        ax.grid(True, alpha=0.3)
+    for ax in axes[:2]:
+        ax.set_xlabel("time (s)")
+        ax.legend(fontsize=8)
+    best = min(names, key=lambda n: np.linalg.norm(rms[n]))
+    text = (
+        "<p>The PUMA follows a 2-s quintic joint trajectory from qz to qn (held for 0.5 s) under "
+        "each controller, simulated at 1 kHz with RK4 and the controller's torque held over each "
+        "step. PD lags and sags under gravity; gravity compensation removes the sag; computed "
+        "torque with the exact model tracks to the integration error, and with every mass 20 % "
+        "too large it still tracks but no longer exactly. All four runs took "
+        f"{seconds * 1e3:.0f} ms together.</p>"
+    )
+    summary = [
+        "RMS tracking error: "
+        + ", ".join(f"{n} {np.linalg.norm(rms[n]):.1e}" for n in names)
+        + f" rad (best: {best})",
+    ]
+    return Section(
+        "Tracking a PUMA trajectory: PD, PD + gravity, computed torque",
+        text,
+        figure=ctx.save(fig, "dynamics_tracking.png"),
+    ), summary

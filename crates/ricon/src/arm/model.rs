@@ -470,6 +470,24 @@ impl ArmModel {
         Ok(())
     }
 
+    /// The same arm with every link mass and inertia tensor multiplied by `factor` (a model with
+    /// parameter errors, for robustness studies).
+    pub fn with_scaled_masses(&self, factor: f64) -> Result<ArmModel> {
+        if !(factor.is_finite() && factor >= 0.0) {
+            return Err(Error::InvalidArgument {
+                arg: "factor",
+                expected: "a finite number ≥ 0".into(),
+                got: factor.to_string(),
+            });
+        }
+        let mut scaled = self.clone();
+        for link in &mut scaled.links {
+            link.inertial.mass *= factor;
+            link.inertial.inertia *= factor;
+        }
+        Ok(scaled)
+    }
+
     /// Check every joint value against its limits.
     pub fn check_limits(&self, arg: &'static str, q: &[f64]) -> Result<()> {
         for (joint, (link, &value)) in self.links.iter().zip(q).enumerate() {
