@@ -5,7 +5,8 @@ of ``ricon.models.puma560``, gravity -9.81 m/s^2 along z) and the same seeded ra
 script first checks that they agree: inverse dynamics (``rnea``), the mass matrix (``crba``) and
 forward dynamics (``aba``) to 1e-9 on random states. It then times one call of each from Python and
 a batch of 100,000 inverse dynamics, against a Python loop over Pinocchio and, where this
-Pinocchio build has it, its multi-threaded ``rneaInParallel``.
+Pinocchio build has it, its multi-threaded ``rneaInParallel``; and a 10-s closed-loop
+computed-torque simulation at 1 kHz.
 
 The ratio is peer time / ricon time: above 1 means ricon is faster. Run by ``make bench``.
 """
@@ -116,6 +117,16 @@ def time_batch(puma, model, data, q, qd, qdd) -> list:
     return rows
 
 
+def time_simulation(puma) -> list:
+    """A 10-s computed-torque run at 1 kHz with RK4, the whole loop in Rust (no peer)."""
+    from ricon import control, sim
+
+    q = np.linspace(puma.qz, puma.qn, 10_000)
+    ct = control.ComputedTorque(puma, 100.0, 20.0)
+    t = best_time(lambda: sim.simulate(puma, ct, (q,), dt=1e-3))
+    return [("computed-torque simulation, 10 s at 1 kHz, RK4", t, "(no peer)", None)]
+
+
 def main() -> None:
     print(__doc__.splitlines()[0])
     print(f"ricon {ricon.__version__}, pinocchio {pin.__version__}, numpy {np.__version__}\n")
@@ -129,6 +140,7 @@ def main() -> None:
     tau = puma.inverse_dynamics(q[0], qd[0], qdd[0])
     rows = time_single(puma, model, data, q[0].copy(), qd[0].copy(), qdd[0].copy(), tau)
     rows += time_batch(puma, model, data, q, qd, qdd)
+    rows += time_simulation(puma)
     print_table(rows)
 
 
