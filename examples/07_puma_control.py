@@ -19,9 +19,8 @@ for name, controller in {
     ),
 }.items():
     res = sim.simulate(puma, controller, target, dt=1e-3, t_end=3.0, q0=np.zeros(6))
-    print(
-        f"{name:28}: final error {np.abs(res.error[-1]).max():.2e} rad, peak |τ| {np.abs(res.tau).max():6.1f} N·m"
-    )
+    final, peak = np.abs(res.error[-1]).max(), np.abs(res.tau).max()
+    print(f"{name:28}: final error {final:.2e} rad, peak |τ| {peak:6.1f} N·m")
 
 # With zero torque the arm falls and its energy is conserved to RK4 accuracy.
 fall = sim.simulate(puma, control.PD(0.0, 0.0, dof=6), np.zeros(6), dt=1e-3, t_end=1.0, q0=puma.qn)
