@@ -95,3 +95,22 @@ def test_a_sampled_reference_drives_the_run(puma):
     assert res.q.shape == (2000, 6)
     np.testing.assert_allclose(res.q[0], puma.qz)
     assert np.abs(res.error).max() < 0.05
+
+
+def test_adaptive_integrator_matches_a_fine_fixed_step_run(puma):
+    free = control.PD(0.0, 0.0, dof=6)
+    fine = sim.simulate(puma, free, np.zeros(6), dt=1e-4, t_end=0.5, q0=puma.qn)
+    coarse = sim.simulate(
+        puma,
+        free,
+        np.zeros(6),
+        dt=5e-2,
+        t_end=0.5,
+        q0=puma.qn,
+        method="dopri5",
+        rtol=1e-10,
+        atol=1e-12,
+    )
+    np.testing.assert_allclose(coarse.q[9], fine.q[4500], atol=1e-7)
+    with pytest.raises(ArgumentError, match="rtol"):
+        sim.simulate(puma, free, np.zeros(6), dt=1e-2, t_end=0.1, method="dopri5", rtol=-1.0)

@@ -2,7 +2,8 @@
 
 ``simulate(robot, controller, reference, dt, ...)`` samples the controller once per step of ``dt``
 seconds (holding its torque over the step, as a digital controller does) and integrates the plant
-M(q)q̈ + C(q, q̇)q̇ + g(q) = τ by RK4 (``method="rk4"``) or semi-implicit Euler (``"euler"``).
+M(q)q̈ + C(q, q̇)q̇ + g(q) = τ by RK4 (``method="rk4"``), semi-implicit Euler (``"euler"``) or
+adaptive Dormand–Prince 5(4) within each period (``"dopri5"``, to ``rtol`` and ``atol``).
 ``reference`` is a set-point (n,) held for ``t_end`` seconds, or ``(q, qd, qdd)`` sampled every
 ``dt`` as (K, n) arrays. The result is a ``SimResult`` with t, q, qd, qdd, tau, error and energy.
 A run that blows up raises ``ricon.exceptions.DivergenceError`` with the time.

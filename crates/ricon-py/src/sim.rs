@@ -144,11 +144,12 @@ fn array<'py>(py: Python<'py>, v: Vec<f64>, n: Option<usize>) -> PyResult<Py<PyA
 
 /// Simulate `robot` under `controller` (a ricon.control controller, run entirely in Rust, or a
 /// Python callable f(t, q, qd, q_d, qd_d, qdd_d) -> tau) along `reference`, one control step of
-/// `dt` seconds per reference row. `method` is "rk4" or "euler" (semi-implicit); `torque_limit`
+/// `dt` seconds per reference row. `method` is "rk4", "euler" (semi-implicit) or "dopri5"
+/// (adaptive Dormand–Prince within each period, to `rtol` and `atol`); `torque_limit`
 /// clamps |τ|; `actuators` puts the drive model in the plant. Raises DivergenceError, with the
 /// time, if the run blows up.
 #[pyfunction]
-#[pyo3(signature = (robot, controller, reference, dt, t_end=None, method="rk4", torque_limit=None, actuators=false, q0=None, qd0=None))]
+#[pyo3(signature = (robot, controller, reference, dt, t_end=None, method="rk4", torque_limit=None, actuators=false, q0=None, qd0=None, rtol=1e-6, atol=1e-9))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate(
     py: Python<'_>,
@@ -162,6 +163,8 @@ pub fn simulate(
     actuators: bool,
     q0: Option<&Bound<'_, PyAny>>,
     qd0: Option<&Bound<'_, PyAny>>,
+    rtol: f64,
+    atol: f64,
 ) -> PyResult<PySimResult> {
     let model = &robot.model;
     let n = model.dof();
@@ -174,11 +177,13 @@ pub fn simulate(
     let integrator = match method {
         "rk4" => Integrator::Rk4,
         "euler" => Integrator::SemiImplicitEuler,
+        "dopri5" => Integrator::DormandPrince { rtol, atol },
         other => {
+            let expected = "\"rk4\", \"euler\" or \"dopri5\"";
             return Err(raise(
                 "ArgumentError",
-                format!("method: expected \"rk4\" or \"euler\", got {other:?}"),
-            ))
+                format!("method: expected {expected}, got {other:?}"),
+            ));
         }
     };
     let [q_ref, qd_ref, qdd_ref] = reference_rows(reference, n, dt, t_end)?;

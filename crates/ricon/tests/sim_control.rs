@@ -164,3 +164,66 @@ fn divergence_is_reported_with_its_time() {
     )
     .is_err());
 }
+
+#[test]
+fn adaptive_dormand_prince_meets_its_tolerance_with_long_control_periods() {
+    // Zero torque, so the control period does not change the motion: a coarse period with the
+    // adaptive integrator must match a fine RK4 reference, and beat RK4 at the same period.
+    let puma = puma560();
+    let q0 = [0.3, 0.5, -0.4, 0.2, 0.8, -0.1];
+    let run = |dt: f64, steps: usize, integrator: Integrator| {
+        let (q_ref, zeros) = hold(&[0.0; 6], steps);
+        let mut free = Pd::new(&[0.0; 6], &[0.0; 6]).unwrap();
+        simulate(
+            &puma,
+            &mut free,
+            &q_ref,
+            &zeros,
+            &zeros,
+            &q0,
+            &[0.0; 6],
+            &options(dt, integrator),
+        )
+        .unwrap()
+    };
+    let fine = run(1e-4, 5000, Integrator::Rk4); // 0.5 s
+    let coarse_rk4 = run(5e-2, 10, Integrator::Rk4);
+    let adaptive = run(
+        5e-2,
+        10,
+        Integrator::DormandPrince {
+            rtol: 1e-10,
+            atol: 1e-12,
+        },
+    );
+    let at = |res: &ricon::sim::SimResult, k: usize| res.q[k * 6..k * 6 + 6].to_vec();
+    let gap = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    // Compare at t = 0.45 s: sample 9 of the coarse runs, 4500 of the fine one.
+    let dp_err = gap(&at(&adaptive, 9), &at(&fine, 4500));
+    let rk_err = gap(&at(&coarse_rk4, 9), &at(&fine, 4500));
+    assert!(dp_err < 1e-7, "Dormand–Prince error {dp_err:e}");
+    assert!(
+        dp_err < rk_err / 10.0,
+        "Dormand–Prince {dp_err:e} vs RK4 {rk_err:e}"
+    );
+    let e0 = adaptive.energy[0];
+    assert!(adaptive
+        .energy
+        .iter()
+        .all(|e| (e - e0).abs() < 1e-8 * e0.abs().max(1.0)));
+    let (q_ref, zeros) = hold(&[0.0; 6], 10);
+    let mut pd = Pd::new(&[1.0; 6], &[1.0; 6]).unwrap();
+    let bad = options(
+        1e-2,
+        Integrator::DormandPrince {
+            rtol: 0.0,
+            atol: 1e-9,
+        },
+    );
+    assert!(simulate(&puma, &mut pd, &q_ref, &zeros, &zeros, &q0, &[0.0; 6], &bad).is_err());
+}

@@ -6,18 +6,25 @@
 //! discontinuous function of q̇ evaluated at the integrator's stages; a fixed step never stalls
 //! on it (the price is a chatter of one step's size around q̇ = 0, documented, not hidden).
 
+mod dormand_prince;
+
+use dormand_prince::DormandPrince;
+
 use crate::arm::dynamics::{forward_dynamics, kinetic_energy, potential_energy};
 use crate::arm::{ArmData, ArmModel};
 use crate::control::{ArmController, Setpoint};
 use crate::error::{check_len, check_vector, Error, Result};
 
 /// The integration scheme of the plant.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator {
-    /// Classical fourth-order Runge–Kutta.
+    /// Classical fourth-order Runge–Kutta, one step per control period.
     Rk4,
     /// q̇ ← q̇ + dt·q̈(q, q̇); q ← q + dt·q̇ (first order, symplectic).
     SemiImplicitEuler,
+    /// Adaptive Dormand–Prince 5(4) within each control period, to the relative and absolute
+    /// tolerances given (mixed error norm over q and q̇).
+    DormandPrince { rtol: f64, atol: f64 },
 }
 
 /// Settings of a run.
@@ -83,6 +90,17 @@ pub fn simulate(
             expected: "a finite time step > 0 s".into(),
             got: dt.to_string(),
         });
+    }
+    if let Integrator::DormandPrince { rtol, atol } = options.integrator {
+        for (arg, tol) in [("rtol", rtol), ("atol", atol)] {
+            if !(tol.is_finite() && tol > 0.0) {
+                return Err(Error::InvalidArgument {
+                    arg,
+                    expected: "a finite tolerance > 0".into(),
+                    got: tol.to_string(),
+                });
+            }
+        }
     }
     if let Some(limit) = &options.torque_limit {
         check_len("torque_limit", limit, n)?;
@@ -164,6 +182,9 @@ struct Plant<'a> {
     a: [Vec<f64>; 4],
     stage_q: Vec<f64>,
     stage_qd: [Vec<f64>; 4],
+    /// The state [q; q̇] and the adaptive integrator.
+    state: Vec<f64>,
+    adaptive: DormandPrince,
 }
 
 impl<'a> Plant<'a> {
@@ -177,6 +198,8 @@ impl<'a> Plant<'a> {
             a: [z(), z(), z(), z()],
             stage_q: z(),
             stage_qd: [z(), z(), z(), z()],
+            state: vec![0.0; 2 * n],
+            adaptive: DormandPrince::new(2 * n),
         }
     }
 
@@ -196,6 +219,8 @@ impl<'a> Plant<'a> {
             a,
             stage_q,
             stage_qd,
+            state,
+            adaptive,
         } = self;
         let n = q.len();
         match integrator {
@@ -205,6 +230,18 @@ impl<'a> Plant<'a> {
                     qd[i] += dt * a[0][i];
                     q[i] += dt * qd[i];
                 }
+            }
+            Integrator::DormandPrince { rtol, atol } => {
+                state[..n].copy_from_slice(q);
+                state[n..].copy_from_slice(qd);
+                let derivative = |_t: f64, x: &[f64], dx: &mut [f64]| {
+                    dx[..n].copy_from_slice(&x[n..]);
+                    forward_dynamics(model, data, &x[..n], &x[n..], tau, *actuators, &mut dx[n..])
+                };
+                adaptive.advance(derivative, 0.0, state, dt, rtol, atol)?;
+                q.copy_from_slice(&state[..n]);
+                qd.copy_from_slice(&state[n..]);
+                a[0].copy_from_slice(&adaptive.start[n..]);
             }
             Integrator::Rk4 => {
                 stage_qd[0].copy_from_slice(qd);
