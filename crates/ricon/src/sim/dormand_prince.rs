@@ -97,9 +97,9 @@ impl DormandPrince {
             }
             let h = self.h.min(end - now);
             for s in 1..7 {
-                for i in 0..n {
+                for (i, (stage, xi)) in self.stage.iter_mut().zip(x.iter()).enumerate() {
                     let sum: f64 = (0..s).map(|j| A[s][j] * self.k[j][i]).sum();
-                    self.stage[i] = x[i] + h * sum;
+                    *stage = xi + h * sum;
                 }
                 let (_, rest) = self.k.split_at_mut(s);
                 f(now + C[s] * h, &self.stage, &mut rest[0])?;
@@ -107,9 +107,9 @@ impl DormandPrince {
             // The seventh stage is evaluated at the fifth-order solution (first same as last).
             self.next.copy_from_slice(&self.stage);
             let mut err = 0.0;
-            for i in 0..n {
+            for (i, (xi, next)) in x.iter().zip(&self.next).enumerate() {
                 let e: f64 = (0..7).map(|j| E[j] * self.k[j][i]).sum::<f64>() * h;
-                let scale = atol + rtol * x[i].abs().max(self.next[i].abs());
+                let scale = atol + rtol * xi.abs().max(next.abs());
                 err += (e / scale).powi(2);
             }
             let err = (err / n as f64).sqrt();
