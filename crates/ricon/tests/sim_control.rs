@@ -227,3 +227,45 @@ fn adaptive_dormand_prince_meets_its_tolerance_with_long_control_periods() {
     );
     assert!(simulate(&puma, &mut pd, &q_ref, &zeros, &zeros, &q0, &[0.0; 6], &bad).is_err());
 }
+
+#[test]
+fn friction_does_not_stall_fixed_or_adaptive_runs() {
+    // A PUMA with its drives on, PD + gravity holding a set-point: joints come to rest, where the
+    // Coulomb friction of a sticking joint would make an adaptive integrator shrink its steps to
+    // nothing if it saw the discontinuity.
+    let puma = puma560();
+    let kp = [200.0, 400.0, 200.0, 20.0, 20.0, 20.0];
+    let kd = [45.0, 80.0, 18.0, 2.0, 2.0, 1.0];
+    let target = [0.5, 0.4, -0.6, 0.3, -0.4, 0.2];
+    let (q_ref, zeros) = hold(&target, 1000);
+    for integrator in [
+        Integrator::Rk4,
+        Integrator::DormandPrince {
+            rtol: 1e-6,
+            atol: 1e-9,
+        },
+    ] {
+        let mut pdg = PdGravity::new(puma560(), &kp, &kd).unwrap();
+        let opts = SimOptions {
+            dt: 1e-3,
+            integrator,
+            torque_limit: None,
+            actuators: true,
+        };
+        let res = simulate(
+            &puma, &mut pdg, &q_ref, &zeros, &zeros, &[0.0; 6], &[0.0; 6], &opts,
+        )
+        .unwrap();
+        assert_eq!(res.t.len(), 1000);
+        // Coulomb friction leaves a dead band of about G·Tc/Kp around the set-point, not a stall.
+        for (j, link) in puma.links().iter().enumerate() {
+            let a = &link.actuator;
+            let band = a.gear_ratio.abs() * a.coulomb_positive.max(-a.coulomb_negative) / kp[j];
+            let e = res.error[999 * 6 + j];
+            assert!(
+                e.abs() < 1.5 * band + 0.02,
+                "{integrator:?} joint {j}: {e} vs band {band}"
+            );
+        }
+    }
+}

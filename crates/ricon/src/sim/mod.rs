@@ -2,15 +2,19 @@
 //!
 //! The controller is sampled once per step of length `dt` and its torque held over the step
 //! (a digital controller), while the plant q̈ = M(q)⁻¹(τ − C q̇ − g) is integrated by fixed-step
-//! RK4 or semi-implicit (symplectic) Euler. Coulomb friction, when the actuator model is on, is a
-//! discontinuous function of q̇ evaluated at the integrator's stages; a fixed step never stalls
-//! on it (the price is a chatter of one step's size around q̇ = 0, documented, not hidden).
+//! RK4, semi-implicit (symplectic) Euler or adaptive Dormand–Prince. With the actuator model on,
+//! Coulomb friction — discontinuous at q̇ = 0 — is sampled with the controller at the start of each
+//! step and held over it, while motor inertia and viscous friction stay inside the integrator. The
+//! integrator thus never meets the discontinuity: fixed-step runs stay stable and adaptive runs do
+//! not shrink their steps to nothing at a stick (the price: near q̇ = 0 the friction direction lags
+//! by at most one control step).
 
 mod dormand_prince;
 
 use dormand_prince::DormandPrince;
 
-use crate::arm::dynamics::{forward_dynamics, kinetic_energy, potential_energy};
+use crate::arm::dynamics::actuator::coulomb_torque;
+use crate::arm::dynamics::{forward_dynamics_with, kinetic_energy, potential_energy, Drives};
 use crate::arm::{ArmData, ArmModel};
 use crate::control::{ArmController, Setpoint};
 use crate::error::{check_len, check_vector, Error, Result};
@@ -177,7 +181,10 @@ pub fn simulate(
 struct Plant<'a> {
     model: &'a ArmModel,
     data: ArmData,
-    actuators: bool,
+    /// With the actuator model on, the integrator sees motor inertia and viscous friction, and the
+    /// Coulomb friction of the step's initial speed is held in `held_tau` with the torque.
+    drives: Drives,
+    held_tau: Vec<f64>,
     /// Stage accelerations a₁..a₄ and stage states (q, q̇) of RK4.
     a: [Vec<f64>; 4],
     stage_q: Vec<f64>,
@@ -194,7 +201,12 @@ impl<'a> Plant<'a> {
         Plant {
             model,
             data: ArmData::new(model),
-            actuators,
+            drives: if actuators {
+                Drives::OnWithoutCoulomb
+            } else {
+                Drives::Off
+            },
+            held_tau: z(),
             a: [z(), z(), z(), z()],
             stage_q: z(),
             stage_qd: [z(), z(), z(), z()],
@@ -215,17 +227,25 @@ impl<'a> Plant<'a> {
         let Plant {
             model,
             data,
-            actuators,
+            drives,
+            held_tau,
             a,
             stage_q,
             stage_qd,
             state,
             adaptive,
         } = self;
+        held_tau.copy_from_slice(tau);
+        if *drives != Drives::Off {
+            for ((t, link), &v) in held_tau.iter_mut().zip(model.links()).zip(qd.iter()) {
+                *t -= coulomb_torque(&link.actuator, v);
+            }
+        }
+        let tau = &held_tau[..];
         let n = q.len();
         match integrator {
             Integrator::SemiImplicitEuler => {
-                forward_dynamics(model, data, q, qd, tau, *actuators, &mut a[0])?;
+                forward_dynamics_with(model, data, q, qd, tau, *drives, &mut a[0])?;
                 for i in 0..n {
                     qd[i] += dt * a[0][i];
                     q[i] += dt * qd[i];
@@ -236,7 +256,7 @@ impl<'a> Plant<'a> {
                 state[n..].copy_from_slice(qd);
                 let derivative = |_t: f64, x: &[f64], dx: &mut [f64]| {
                     dx[..n].copy_from_slice(&x[n..]);
-                    forward_dynamics(model, data, &x[..n], &x[n..], tau, *actuators, &mut dx[n..])
+                    forward_dynamics_with(model, data, &x[..n], &x[n..], tau, *drives, &mut dx[n..])
                 };
                 adaptive.advance(derivative, 0.0, state, dt, rtol, atol)?;
                 q.copy_from_slice(&state[..n]);
@@ -245,20 +265,20 @@ impl<'a> Plant<'a> {
             }
             Integrator::Rk4 => {
                 stage_qd[0].copy_from_slice(qd);
-                forward_dynamics(model, data, q, qd, tau, *actuators, &mut a[0])?;
+                forward_dynamics_with(model, data, q, qd, tau, *drives, &mut a[0])?;
                 for (s, h) in [(1, 0.5 * dt), (2, 0.5 * dt), (3, dt)] {
                     for i in 0..n {
                         stage_q[i] = q[i] + h * stage_qd[s - 1][i];
                         stage_qd[s][i] = qd[i] + h * a[s - 1][i];
                     }
                     let (_, rest) = a.split_at_mut(s);
-                    forward_dynamics(
+                    forward_dynamics_with(
                         model,
                         data,
                         stage_q,
                         &stage_qd[s],
                         tau,
-                        *actuators,
+                        *drives,
                         &mut rest[0],
                     )?;
                 }

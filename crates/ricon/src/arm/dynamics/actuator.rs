@@ -13,17 +13,27 @@ pub fn reflected_inertia(a: &Actuator) -> f64 {
     a.gear_ratio * a.gear_ratio * a.motor_inertia
 }
 
-/// The joint torque that overcomes friction at joint rate `qd`.
+/// The joint torque that overcomes friction at joint rate `qd`: viscous plus Coulomb.
 pub fn friction_torque(a: &Actuator, qd: f64) -> f64 {
+    viscous_torque(a, qd) + coulomb_torque(a, qd)
+}
+
+/// The viscous part G·B·G·q̇.
+pub fn viscous_torque(a: &Actuator, qd: f64) -> f64 {
+    a.gear_ratio * a.viscous * a.gear_ratio * qd
+}
+
+/// The Coulomb part G·Tc(G·q̇): Tc⁺ for positive motor speed, Tc⁻ for negative, none at rest.
+pub fn coulomb_torque(a: &Actuator, qd: f64) -> f64 {
     let omega = a.gear_ratio * qd;
-    let coulomb = if omega > 0.0 {
+    let tc = if omega > 0.0 {
         a.coulomb_positive
     } else if omega < 0.0 {
         a.coulomb_negative
     } else {
         0.0
     };
-    a.gear_ratio * (a.viscous * omega + coulomb)
+    a.gear_ratio * tc
 }
 
 /// Add G²·Jm of every joint to the diagonal of the n×n mass matrix `m` (row-major).

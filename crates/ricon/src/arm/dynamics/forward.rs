@@ -11,6 +11,18 @@ use crate::arm::data::ArmData;
 use crate::arm::model::ArmModel;
 use crate::error::{check_len, check_vector, Error, Result};
 
+/// Which drive terms forward dynamics includes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Drives {
+    /// The rigid arm alone.
+    Off,
+    /// Motor inertia, viscous and Coulomb friction.
+    On,
+    /// Motor inertia and viscous friction; the caller accounts for Coulomb friction (the
+    /// simulator holds it over each control step so the integrator sees no discontinuity).
+    OnWithoutCoulomb,
+}
+
 /// Joint accelerations for torques `tau` at (q, q̇), into `qdd`. With `actuators`, the motor
 /// inertia G²Jm is added to M and the friction torque of [`actuator::friction_torque`] is
 /// subtracted from τ.
@@ -21,6 +33,20 @@ pub fn forward_dynamics(
     qd: &[f64],
     tau: &[f64],
     actuators: bool,
+    qdd: &mut [f64],
+) -> Result<()> {
+    let drives = if actuators { Drives::On } else { Drives::Off };
+    forward_dynamics_with(model, data, q, qd, tau, drives, qdd)
+}
+
+/// [`forward_dynamics`] with the drive terms chosen by `drives`.
+pub fn forward_dynamics_with(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    drives: Drives,
     qdd: &mut [f64],
 ) -> Result<()> {
     let n = model.dof();
@@ -39,10 +65,13 @@ pub fn forward_dynamics(
     for (a, t) in qdd.iter_mut().zip(tau) {
         *a = t - *a;
     }
-    if actuators {
+    if drives != Drives::Off {
         actuator::add_reflected_inertia(model, m.as_mut_slice());
         for (i, link) in model.links().iter().enumerate() {
-            qdd[i] -= actuator::friction_torque(&link.actuator, qd[i]);
+            qdd[i] -= match drives {
+                Drives::OnWithoutCoulomb => actuator::viscous_torque(&link.actuator, qd[i]),
+                _ => actuator::friction_torque(&link.actuator, qd[i]),
+            };
         }
     }
     match Cholesky::new(m) {

@@ -16,7 +16,7 @@ pub mod rnea;
 pub use coriolis::coriolis_matrix;
 pub use crba::mass_matrix;
 pub use energy::{kinetic_energy, potential_energy};
-pub use forward::forward_dynamics;
+pub use forward::{forward_dynamics, forward_dynamics_with, Drives};
 pub use lagrange::lagrange_euler;
 pub use rnea::{gravity_torque, inverse_dynamics};
 
