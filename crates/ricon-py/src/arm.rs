@@ -12,7 +12,7 @@ use ricon::arm::{
     self, Actuator, ArmData, ArmModel, Frame, Geometry, Inertial, JointKind, Link, SrGains,
 };
 
-use crate::convert::{batch_of, input, map_items, output, stack_rows};
+use crate::convert::{batch_of, input, map_items, map_stacked, output};
 use crate::errors::{raise, IntoPy};
 use crate::transforms::{get4, put4};
 
@@ -612,15 +612,12 @@ impl PyArmModel {
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let model = &self.model;
         let n = model.dof();
-        let both = stack_rows(py, &[(q, "q"), (qd, "qd")], n)?;
         let mut guard = self.data.lock().expect("workspace lock");
-        map_items(
+        map_stacked(
             py,
-            &both,
-            "q",
-            &[2 * n],
+            &[(q, "q"), (qd, "qd")],
+            n,
             &[6],
-            None,
             Some(&mut *guard),
             || ArmData::new(model),
             |data, x, y| {

@@ -110,6 +110,92 @@ pub fn output<'py>(
     }
 }
 
+/// Largest single item copied to the stack instead of borrowed through numpy.
+const SMALL: usize = 32;
+
+/// `x` as one small contiguous float64 item of shape `item`, if it is one.
+fn small_item<'py>(x: &Bound<'py, PyAny>, item: &[usize]) -> Option<Bound<'py, PyArrayDyn<f64>>> {
+    let width: usize = item.iter().product();
+    x.cast::<PyArrayDyn<f64>>()
+        .ok()
+        .filter(|a| width <= SMALL && a.shape() == item && a.is_c_contiguous())
+        .cloned()
+}
+
+/// Copy a small item out at once instead of registering a numpy borrow, which costs more than the
+/// kinematics of one configuration.
+fn copy_item(a: &Bound<'_, PyArrayDyn<f64>>, dst: &mut [f64]) -> PyResult<()> {
+    // SAFETY: the GIL is held for the whole copy, so no Python code can resize or free the array;
+    // the slice is dropped before anything else runs. The only concurrent writer could be one of
+    // ricon's own GIL-released batch calls filling an `out=` array that is this very input, which
+    // would at worst make this copy read a mix of old and new values.
+    dst.copy_from_slice(unsafe { a.as_slice() }?);
+    Ok(())
+}
+
+/// Run `f` once on the values `x`, into `out` or a new array of shape `out_item`.
+fn run_single<'py, D, I, F>(
+    py: Python<'py>,
+    x: &[f64],
+    out: Option<&Bound<'py, PyAny>>,
+    out_item: &[usize],
+    single: Option<&mut D>,
+    init: I,
+    f: F,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>>
+where
+    I: Fn() -> D,
+    F: Fn(&mut D, &[f64], &mut [f64]) -> ricon::Result<()>,
+{
+    let y = output(py, out, out_item)?;
+    let mut borrowed = out.map(|_| y.readwrite());
+    let ys = match borrowed.as_mut() {
+        Some(yw) => yw.as_slice_mut()?,
+        // SAFETY: `y` was created by `output` above and has not been shared with anyone.
+        None => unsafe { y.as_slice_mut()? },
+    };
+    match single {
+        Some(data) => f(data, x, ys),
+        None => f(&mut init(), x, ys),
+    }
+    .py_err()?;
+    Ok(y)
+}
+
+/// [`map_items`] over several arguments of the same shape, (n,) or (N, n), passed to `f` side by
+/// side as one row of k·n values; the first argument names the batch.
+#[allow(clippy::too_many_arguments)]
+pub fn map_stacked<'py, D, I, F>(
+    py: Python<'py>,
+    args: &[(&Bound<'py, PyAny>, &str)],
+    n: usize,
+    out_item: &[usize],
+    single: Option<&mut D>,
+    init: I,
+    f: F,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>>
+where
+    I: Fn() -> D + Sync + Send,
+    F: Fn(&mut D, &[f64], &mut [f64]) -> ricon::Result<()> + Sync + Send,
+{
+    let width = n * args.len();
+    if width <= SMALL {
+        let items: Vec<_> = args
+            .iter()
+            .map_while(|(a, _)| small_item(a, &[n]))
+            .collect();
+        if items.len() == args.len() {
+            let mut buf = [0.0; SMALL];
+            for (k, a) in items.iter().enumerate() {
+                copy_item(a, &mut buf[k * n..(k + 1) * n])?;
+            }
+            return run_single(py, &buf[..width], None, out_item, single, init, f);
+        }
+    }
+    let x = stack_rows(py, args, n)?;
+    map_items(py, &x, args[0].1, &[width], out_item, None, single, init, f)
+}
+
 /// Apply `f` to each item of `x` (trailing shape `item`) giving items of shape `out_item`.
 ///
 /// One item runs on the calling thread with the `single` workspace when one is given; a stack of
@@ -131,12 +217,8 @@ where
     I: Fn() -> D + Sync + Send,
     F: Fn(&mut D, &[f64], &mut [f64]) -> ricon::Result<()> + Sync + Send,
 {
-    const SMALL: usize = 32;
     let width: usize = item.iter().product();
-    let one = x
-        .cast::<PyArrayDyn<f64>>()
-        .ok()
-        .filter(|a| width <= SMALL && a.shape() == item && a.is_c_contiguous());
+    let one = small_item(x, item);
     // A Python number where one scalar is expected needs no array at all.
     let number = if item.is_empty() && one.is_none() {
         x.extract::<f64>().ok()
@@ -146,31 +228,11 @@ where
     if one.is_some() || number.is_some() {
         let mut buf = [0.0; SMALL];
         match (&one, number) {
-            // One small item, already float64 and contiguous: copy it out at once instead of
-            // registering a numpy borrow, which costs more than the kinematics of one
-            // configuration.
-            // SAFETY: the GIL is held for the whole copy, so no Python code can resize or free
-            // the array; the slice is dropped before anything else runs. The only concurrent
-            // writer could be one of ricon's own GIL-released batch calls filling an `out=`
-            // array that is this very input, which would at worst make this copy read a mix of
-            // old and new values.
-            (Some(a), _) => buf[..width].copy_from_slice(unsafe { a.as_slice() }?),
+            (Some(a), _) => copy_item(a, &mut buf[..width])?,
             (None, Some(v)) => buf[0] = v,
             (None, None) => unreachable!("one of the two is present"),
         }
-        let y = output(py, out, out_item)?;
-        let mut borrowed = out.map(|_| y.readwrite());
-        let ys = match borrowed.as_mut() {
-            Some(yw) => yw.as_slice_mut()?,
-            // SAFETY: `y` was created by `output` above and has not been shared with anyone.
-            None => unsafe { y.as_slice_mut()? },
-        };
-        match single {
-            Some(data) => f(data, &buf[..width], ys),
-            None => f(&mut init(), &buf[..width], ys),
-        }
-        .py_err()?;
-        return Ok(y);
+        return run_single(py, &buf[..width], out, out_item, single, init, f);
     }
     let xa = input(x, name)?;
     let batch = batch_of(name, xa.shape(), item)?;
@@ -202,7 +264,7 @@ where
 
 /// Several arguments of the same shape, (n,) or (N, n), side by side as rows of k·n values, so one
 /// call of [`map_items`] carries them all; the first argument names the batch.
-pub fn stack_rows<'py>(
+fn stack_rows<'py>(
     py: Python<'py>,
     args: &[(&Bound<'py, PyAny>, &str)],
     n: usize,

@@ -6,7 +6,7 @@ use ricon::arm::dynamics as dyn_;
 use ricon::arm::ArmData;
 
 use crate::arm::PyArmModel;
-use crate::convert::{map_items, stack_rows};
+use crate::convert::{map_items, map_stacked};
 
 type Out<'py> = PyResult<Bound<'py, PyArrayDyn<f64>>>;
 
@@ -24,15 +24,13 @@ impl PyArmModel {
         actuators: bool,
     ) -> Out<'py> {
         let (model, n) = (&self.model, self.model.dof());
-        let x = stack_rows(py, &[(q, "q"), (qd, "qd"), (qdd, "qdd")], n)?;
+        let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
         let mut guard = self.data.lock().expect("workspace lock");
-        map_items(
+        map_stacked(
             py,
-            &x,
-            "q",
-            &[3 * n],
+            &args,
+            n,
             &[n],
-            None,
             Some(&mut *guard),
             || ArmData::new(model),
             |data, x, tau| {
@@ -61,15 +59,13 @@ impl PyArmModel {
         actuators: bool,
     ) -> Out<'py> {
         let (model, n) = (&self.model, self.model.dof());
-        let x = stack_rows(py, &[(q, "q"), (qd, "qd"), (tau, "tau")], n)?;
+        let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
         let mut guard = self.data.lock().expect("workspace lock");
-        map_items(
+        map_stacked(
             py,
-            &x,
-            "q",
-            &[3 * n],
+            &args,
+            n,
             &[n],
-            None,
             Some(&mut *guard),
             || ArmData::new(model),
             |data, x, qdd| {
@@ -124,15 +120,13 @@ impl PyArmModel {
         qd: &Bound<'py, PyAny>,
     ) -> Out<'py> {
         let (model, n) = (&self.model, self.model.dof());
-        let x = stack_rows(py, &[(q, "q"), (qd, "qd")], n)?;
+        let args = [(q, "q"), (qd, "qd")];
         let mut guard = self.data.lock().expect("workspace lock");
-        map_items(
+        map_stacked(
             py,
-            &x,
-            "q",
-            &[2 * n],
+            &args,
+            n,
             &[n, n],
-            None,
             Some(&mut *guard),
             || ArmData::new(model),
             |data, x, c| dyn_::coriolis_matrix(model, data, &x[..n], &x[n..], c),
@@ -165,15 +159,13 @@ impl PyArmModel {
         qd: &Bound<'py, PyAny>,
     ) -> Out<'py> {
         let (model, n) = (&self.model, self.model.dof());
-        let x = stack_rows(py, &[(q, "q"), (qd, "qd")], n)?;
+        let args = [(q, "q"), (qd, "qd")];
         let mut guard = self.data.lock().expect("workspace lock");
-        map_items(
+        map_stacked(
             py,
-            &x,
-            "q",
-            &[2 * n],
+            &args,
+            n,
             &[2],
-            None,
             Some(&mut *guard),
             || ArmData::new(model),
             |data, x, e| {
