@@ -169,8 +169,7 @@ impl PyArmModel {
             Some(&mut *guard),
             || ArmData::new(model),
             |data, x, e| {
-                e[0] = dyn_::kinetic_energy(model, data, &x[..n], &x[n..])?;
-                e[1] = dyn_::potential_energy(model, data, &x[..n])?;
+                (e[0], e[1]) = dyn_::energy(model, data, &x[..n], &x[n..])?;
                 Ok(())
             },
         )

@@ -35,6 +35,8 @@ pub struct ArmData {
     pub(crate) origin_rate: Vec<Vector3<f64>>,
     pub(crate) origin_velocity: Vec<Vector3<f64>>,
     pub(crate) columns: Vec<[Vector3<f64>; 4]>,
+    /// Each link's world-frame mass, centre of mass and inertia about it, for the dynamics.
+    pub(crate) inertias: Vec<(f64, Vector3<f64>, nalgebra::Matrix3<f64>)>,
     /// The n×n mass matrix (and its Cholesky factor) of forward dynamics.
     pub(crate) mass: DMatrix<f64>,
     /// n zeros, standing for q̇ = q̈ = 0.
@@ -60,6 +62,7 @@ impl ArmData {
             origin_rate: vec![Vector3::zeros(); n],
             origin_velocity: vec![Vector3::zeros(); n],
             columns: vec![[Vector3::zeros(); 4]; n],
+            inertias: vec![(0.0, Vector3::zeros(), nalgebra::Matrix3::zeros()); n],
             mass: DMatrix::zeros(n, n),
             zeros: vec![0.0; n],
         }

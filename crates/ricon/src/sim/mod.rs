@@ -14,7 +14,7 @@ mod dormand_prince;
 use dormand_prince::DormandPrince;
 
 use crate::arm::dynamics::actuator::coulomb_torque;
-use crate::arm::dynamics::{forward_dynamics_with, kinetic_energy, potential_energy, Drives};
+use crate::arm::dynamics::{energy, forward_dynamics_with, Drives};
 use crate::arm::{ArmData, ArmModel};
 use crate::control::{ArmController, Setpoint};
 use crate::error::{check_len, check_vector, Error, Result};
@@ -149,9 +149,8 @@ pub fn simulate(
         out.qd.extend_from_slice(&qd);
         out.tau.extend_from_slice(&tau);
         out.error.extend(r.q.iter().zip(&q).map(|(a, b)| a - b));
-        out.energy.push(
-            kinetic_energy(model, &mut data, &q, &qd)? + potential_energy(model, &mut data, &q)?,
-        );
+        let (kinetic, potential) = energy(model, &mut data, &q, &qd)?;
+        out.energy.push(kinetic + potential);
         let qdd = plant
             .step(&mut q, &mut qd, &tau, dt, options.integrator)
             .map_err(|e| match e {

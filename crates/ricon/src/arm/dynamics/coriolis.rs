@@ -14,8 +14,7 @@
 use nalgebra::Vector3;
 
 use crate::arm::data::ArmData;
-use crate::arm::dynamics::world_inertia;
-use crate::arm::kinematics::update_frames;
+use crate::arm::dynamics::{update_dynamics_frames, world_inertia};
 use crate::arm::model::{ArmModel, JointKind};
 use crate::error::{check_len, check_vector, Result};
 
@@ -31,7 +30,7 @@ pub fn coriolis_matrix(
     check_vector("q", q, n)?;
     check_vector("qd", qd, n)?;
     check_len("C", c, n * n)?;
-    update_frames(model, data, q);
+    update_dynamics_frames(model, data, q);
     c.fill(0.0);
     // Forward pass: link angular velocity ω and the velocity v₀ of the link point at the world
     // origin (so any point p of the link moves at v₀ + ω × p); per joint the axis rate ż and the
@@ -54,7 +53,7 @@ pub fn coriolis_matrix(
         data.origin_velocity[j] = v0;
     }
     for l in 0..n {
-        let (m, com, inertia) = world_inertia(model, data, l);
+        let (m, com, inertia) = world_inertia(data, l);
         let omega = data.omega[l];
         let com_rate = data.origin_velocity[l] + omega.cross(&com);
         // Columns j ≤ l of Jᵥ, J_ω, J̇ᵥ, J̇_ω.

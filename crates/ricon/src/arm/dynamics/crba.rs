@@ -9,8 +9,7 @@
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 use crate::arm::data::ArmData;
-use crate::arm::dynamics::world_inertia;
-use crate::arm::kinematics::update_frames;
+use crate::arm::dynamics::{update_dynamics_frames, world_inertia};
 use crate::arm::model::{ArmModel, JointKind};
 use crate::error::{check_len, check_vector, Result};
 
@@ -50,13 +49,13 @@ pub fn mass_matrix(model: &ArmModel, data: &mut ArmData, q: &[f64], m: &mut [f64
     let n = model.dof();
     check_vector("q", q, n)?;
     check_len("M", m, n * n)?;
-    update_frames(model, data, q);
+    update_dynamics_frames(model, data, q);
     for i in 0..n {
         data.axes[i] = joint_axis(model, data, i);
     }
     let mut composite = Matrix6::zeros();
     for i in (0..n).rev() {
-        let (mass, c, ic) = world_inertia(model, data, i);
+        let (mass, c, ic) = world_inertia(data, i);
         composite += spatial_inertia(mass, &c, &ic);
         let f = composite * data.axes[i];
         for j in 0..=i {

@@ -3,8 +3,7 @@
 use nalgebra::Vector3;
 
 use crate::arm::data::ArmData;
-use crate::arm::dynamics::world_inertia;
-use crate::arm::kinematics::update_frames;
+use crate::arm::dynamics::{update_dynamics_frames, world_inertia};
 use crate::arm::model::{ArmModel, JointKind};
 use crate::error::{check_vector, Result};
 
@@ -13,7 +12,20 @@ use crate::error::{check_vector, Result};
 pub fn kinetic_energy(model: &ArmModel, data: &mut ArmData, q: &[f64], qd: &[f64]) -> Result<f64> {
     check_vector("q", q, model.dof())?;
     check_vector("qd", qd, model.dof())?;
-    update_frames(model, data, q);
+    update_dynamics_frames(model, data, q);
+    Ok(kinetic(model, data, qd))
+}
+
+/// Kinetic and potential energy (T, V) from one pass of forward kinematics.
+pub fn energy(model: &ArmModel, data: &mut ArmData, q: &[f64], qd: &[f64]) -> Result<(f64, f64)> {
+    check_vector("q", q, model.dof())?;
+    check_vector("qd", qd, model.dof())?;
+    update_dynamics_frames(model, data, q);
+    Ok((kinetic(model, data, qd), potential(model, data)))
+}
+
+/// T on the current frames.
+fn kinetic(model: &ArmModel, data: &ArmData, qd: &[f64]) -> f64 {
     let mut omega = Vector3::zeros();
     // Velocity of the body point at the world origin: the spatial-velocity form keeps the
     // propagation to one cross product per joint.
@@ -29,21 +41,26 @@ pub fn kinetic_energy(model: &ArmModel, data: &mut ArmData, q: &[f64], qd: &[f64
             }
             JointKind::Prismatic => v0 += z * qd[i],
         }
-        let (m, c, inertia) = world_inertia(model, data, i);
+        let (m, c, inertia) = world_inertia(data, i);
         let vc = v0 + omega.cross(&c);
         energy += 0.5 * (m * vc.norm_squared() + omega.dot(&(inertia * omega)));
     }
-    Ok(energy)
+    energy
 }
 
 /// V = −Σ mᵢ g·cᵢ, zero with every centre of mass at the world origin.
 pub fn potential_energy(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Result<f64> {
     check_vector("q", q, model.dof())?;
-    update_frames(model, data, q);
-    Ok((0..model.dof())
+    update_dynamics_frames(model, data, q);
+    Ok(potential(model, data))
+}
+
+/// V on the current frames.
+fn potential(model: &ArmModel, data: &ArmData) -> f64 {
+    (0..model.dof())
         .map(|i| {
-            let (m, c, _) = world_inertia(model, data, i);
+            let (m, c, _) = world_inertia(data, i);
             -m * model.gravity.dot(&c)
         })
-        .sum())
+        .sum()
 }

@@ -15,7 +15,7 @@ pub mod rnea;
 
 pub use coriolis::coriolis_matrix;
 pub use crba::mass_matrix;
-pub use energy::{kinetic_energy, potential_energy};
+pub use energy::{energy, kinetic_energy, potential_energy};
 pub use forward::{forward_dynamics, forward_dynamics_with, Drives};
 pub use lagrange::lagrange_euler;
 pub use rnea::{gravity_torque, inverse_dynamics};
@@ -23,17 +23,24 @@ pub use rnea::{gravity_torque, inverse_dynamics};
 use nalgebra::{Matrix3, Vector3};
 
 use super::data::ArmData;
+use super::kinematics::update_frames;
 use super::model::ArmModel;
 
-/// World-frame mass, centre of mass and inertia about it of link `i`, from the current frames.
-pub(crate) fn world_inertia(
-    model: &ArmModel,
-    data: &ArmData,
-    i: usize,
-) -> (f64, Vector3<f64>, Matrix3<f64>) {
-    let inertial = &model.links()[i].inertial;
-    let frame = &data.frames[i + 1];
-    let r = frame.rotation.matrix();
-    let com = frame.translation.vector + r * inertial.com;
-    (inertial.mass, com, r * inertial.inertia * r.transpose())
+/// Forward kinematics for the dynamics: every frame, then each link's world-frame mass, centre of
+/// mass and inertia about it, computed once for all the passes that follow.
+pub(crate) fn update_dynamics_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
+    update_frames(model, data, q);
+    for (i, link) in model.links().iter().enumerate() {
+        let inertial = &link.inertial;
+        let frame = &data.frames[i + 1];
+        let r = frame.rotation.matrix();
+        let com = frame.translation.vector + r * inertial.com;
+        data.inertias[i] = (inertial.mass, com, r * inertial.inertia * r.transpose());
+    }
+}
+
+/// World-frame mass, centre of mass and inertia about it of link `i`, as of the last
+/// [`update_dynamics_frames`].
+pub(crate) fn world_inertia(data: &ArmData, i: usize) -> (f64, Vector3<f64>, Matrix3<f64>) {
+    data.inertias[i]
 }

@@ -9,8 +9,7 @@
 use nalgebra::Vector3;
 
 use crate::arm::data::ArmData;
-use crate::arm::dynamics::world_inertia;
-use crate::arm::kinematics::update_frames;
+use crate::arm::dynamics::{update_dynamics_frames, world_inertia};
 use crate::arm::model::{ArmModel, JointKind};
 use crate::error::{check_len, check_vector, Result};
 
@@ -30,7 +29,7 @@ pub fn inverse_dynamics(
     check_vector("qd", qd, n)?;
     check_vector("qdd", qdd, n)?;
     check_len("tau", tau, n)?;
-    update_frames(model, data, q);
+    update_dynamics_frames(model, data, q);
     rnea(model, data, qd, qdd, tau);
     if actuators {
         super::actuator::add_actuator_torques(model, qd, qdd, tau);
@@ -47,7 +46,7 @@ pub fn gravity_torque(
 ) -> Result<()> {
     check_vector("q", q, model.dof())?;
     check_len("tau", tau, model.dof())?;
-    update_frames(model, data, q);
+    update_dynamics_frames(model, data, q);
     let zeros = std::mem::take(&mut data.zeros);
     rnea(model, data, &zeros, &zeros, tau);
     data.zeros = zeros;
@@ -91,7 +90,7 @@ pub(crate) fn rnea(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: &[f64]
     }
     let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
     for i in (0..links.len()).rev() {
-        let (m, c, inertia) = world_inertia(model, data, i);
+        let (m, c, inertia) = world_inertia(data, i);
         let (omega, alpha) = (data.omega[i], data.alpha[i]);
         let r = c - data.frames[i + 1].translation.vector;
         let a_c = data.acc[i] + alpha.cross(&r) + omega.cross(&omega.cross(&r));
