@@ -146,6 +146,24 @@ pub fn pid(
     Ok(PyController::wrap(c, n, "PID"))
 }
 
+/// A controller built on a copy of `model` with per-joint (or scalar) gains.
+fn model_based<C: ArmController + 'static>(
+    model: &PyArmModel,
+    kp: &Bound<'_, PyAny>,
+    kd: &Bound<'_, PyAny>,
+    name: &'static str,
+    build: impl FnOnce(ricon::arm::ArmModel, &[f64], &[f64]) -> ricon::Result<C>,
+) -> PyResult<PyController> {
+    let n = model.model.dof();
+    let c = build(
+        model.model.clone(),
+        &gains(kp, "kp", n)?,
+        &gains(kd, "kd", n)?,
+    )
+    .py_err()?;
+    Ok(PyController::wrap(c, n, name))
+}
+
 /// PD with gravity compensation from `model`: τ = Kp·e + Kd·ė + ĝ(q).
 #[pyfunction]
 #[pyo3(name = "PDGravity")]
@@ -154,14 +172,7 @@ pub fn pd_gravity(
     kp: &Bound<'_, PyAny>,
     kd: &Bound<'_, PyAny>,
 ) -> PyResult<PyController> {
-    let n = model.model.dof();
-    let c = ctl::PdGravity::new(
-        model.model.clone(),
-        &gains(kp, "kp", n)?,
-        &gains(kd, "kd", n)?,
-    )
-    .py_err()?;
-    Ok(PyController::wrap(c, n, "PDGravity"))
+    model_based(model, kp, kd, "PDGravity", ctl::PdGravity::new)
 }
 
 /// Computed torque with `model` (exact, or with parameter errors): τ = M̂(q̈_d + Kd·ė + Kp·e) +
@@ -174,15 +185,9 @@ pub fn computed_torque(
     kd: &Bound<'_, PyAny>,
     actuators: bool,
 ) -> PyResult<PyController> {
-    let n = model.model.dof();
-    let c = ctl::ComputedTorque::new(
-        model.model.clone(),
-        &gains(kp, "kp", n)?,
-        &gains(kd, "kd", n)?,
-        actuators,
-    )
-    .py_err()?;
-    Ok(PyController::wrap(c, n, "ComputedTorque"))
+    model_based(model, kp, kd, "ComputedTorque", |m, p, d| {
+        ctl::ComputedTorque::new(m, p, d, actuators)
+    })
 }
 
 /// Feed-forward of `model`'s torque for the desired motion plus PD: τ = τ̂(q_d, q̇_d, q̈_d) +
@@ -195,13 +200,7 @@ pub fn feed_forward(
     kd: &Bound<'_, PyAny>,
     actuators: bool,
 ) -> PyResult<PyController> {
-    let n = model.model.dof();
-    let c = ctl::FeedForward::new(
-        model.model.clone(),
-        &gains(kp, "kp", n)?,
-        &gains(kd, "kd", n)?,
-        actuators,
-    )
-    .py_err()?;
-    Ok(PyController::wrap(c, n, "FeedForward"))
+    model_based(model, kp, kd, "FeedForward", |m, p, d| {
+        ctl::FeedForward::new(m, p, d, actuators)
+    })
 }

@@ -3,32 +3,22 @@
 //! model the error obeys ë + Kd·ė + Kp·e = 0; give a model with parameter errors to study
 //! robustness.
 
-use super::{ArmController, Pd, Setpoint};
+use super::{ArmController, ModelBased, Setpoint};
 use crate::arm::dynamics::inverse_dynamics;
-use crate::arm::{ArmData, ArmModel};
+use crate::arm::ArmModel;
 use crate::error::Result;
 
 pub struct ComputedTorque {
-    gains: Pd,
-    model: ArmModel,
-    data: ArmData,
-    /// The commanded acceleration q̈_d + Kd·ė + Kp·e.
-    command: Vec<f64>,
+    /// Its scratch holds the commanded acceleration q̈_d + Kd·ė + Kp·e.
+    base: ModelBased,
     actuators: bool,
 }
 
 impl ComputedTorque {
     /// `model` is the controller's model; `actuators` includes its drive model in the torques.
     pub fn new(model: ArmModel, kp: &[f64], kd: &[f64], actuators: bool) -> Result<Self> {
-        crate::error::check_len("kp", kp, model.dof())?;
-        let gains = Pd::new(kp, kd)?;
-        let data = ArmData::new(&model);
-        let command = vec![0.0; model.dof()];
         Ok(ComputedTorque {
-            gains,
-            model,
-            data,
-            command,
+            base: ModelBased::new(model, kp, kd)?,
             actuators,
         })
     }
@@ -44,16 +34,17 @@ impl ArmController for ComputedTorque {
         r: &Setpoint<'_>,
         tau: &mut [f64],
     ) -> Result<()> {
-        self.gains.feedback(q, qd, r, &mut self.command);
-        for (c, a) in self.command.iter_mut().zip(r.qdd) {
-            *c += a;
+        let c = &mut self.base;
+        c.gains.feedback(q, qd, r, &mut c.scratch);
+        for (a, desired) in c.scratch.iter_mut().zip(r.qdd) {
+            *a += desired;
         }
         inverse_dynamics(
-            &self.model,
-            &mut self.data,
+            &c.model,
+            &mut c.data,
             q,
             qd,
-            &self.command,
+            &c.scratch,
             self.actuators,
             tau,
         )

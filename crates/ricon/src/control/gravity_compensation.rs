@@ -1,31 +1,17 @@
 //! PD control with gravity compensation (Takegaki & Arimoto 1981): τ = Kp·e + Kd·ė + ĝ(q), which
 //! brings the arm to any set-point for positive gains (Lyapunov, with the model's gravity exact).
 
-use super::{ArmController, Pd, Setpoint};
+use super::{ArmController, ModelBased, Setpoint};
 use crate::arm::dynamics::gravity_torque;
-use crate::arm::{ArmData, ArmModel};
+use crate::arm::ArmModel;
 use crate::error::Result;
 
-pub struct PdGravity {
-    pd: Pd,
-    model: ArmModel,
-    data: ArmData,
-    gravity: Vec<f64>,
-}
+pub struct PdGravity(ModelBased);
 
 impl PdGravity {
     /// Gains per joint; `model` is the controller's model of the arm (it may differ from the plant).
     pub fn new(model: ArmModel, kp: &[f64], kd: &[f64]) -> Result<Self> {
-        crate::error::check_len("kp", kp, model.dof())?;
-        let pd = Pd::new(kp, kd)?;
-        let data = ArmData::new(&model);
-        let gravity = vec![0.0; model.dof()];
-        Ok(PdGravity {
-            pd,
-            model,
-            data,
-            gravity,
-        })
+        Ok(PdGravity(ModelBased::new(model, kp, kd)?))
     }
 }
 
@@ -39,9 +25,10 @@ impl ArmController for PdGravity {
         r: &Setpoint<'_>,
         tau: &mut [f64],
     ) -> Result<()> {
-        gravity_torque(&self.model, &mut self.data, q, &mut self.gravity)?;
-        self.pd.feedback(q, qd, r, tau);
-        for (t, g) in tau.iter_mut().zip(&self.gravity) {
+        let c = &mut self.0;
+        gravity_torque(&c.model, &mut c.data, q, &mut c.scratch)?;
+        c.gains.feedback(q, qd, r, tau);
+        for (t, g) in tau.iter_mut().zip(&c.scratch) {
             *t += g;
         }
         Ok(())

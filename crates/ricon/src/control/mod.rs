@@ -12,7 +12,32 @@ pub use feedforward::FeedForward;
 pub use gravity_compensation::PdGravity;
 pub use independent_joint::{Pd, Pid};
 
+use crate::arm::{ArmData, ArmModel};
 use crate::error::{Error, Result};
+
+/// What every model-based controller holds: PD gains, its own model of the arm (which may differ
+/// from the plant) with a workspace, and one n-vector of scratch.
+pub(crate) struct ModelBased {
+    pub gains: Pd,
+    pub model: ArmModel,
+    pub data: ArmData,
+    pub scratch: Vec<f64>,
+}
+
+impl ModelBased {
+    pub fn new(model: ArmModel, kp: &[f64], kd: &[f64]) -> Result<Self> {
+        crate::error::check_len("kp", kp, model.dof())?;
+        let gains = Pd::new(kp, kd)?;
+        let data = ArmData::new(&model);
+        let scratch = vec![0.0; model.dof()];
+        Ok(ModelBased {
+            gains,
+            model,
+            data,
+            scratch,
+        })
+    }
+}
 
 /// The desired motion at one instant: position, velocity and acceleration of every joint.
 #[derive(Debug, Clone, Copy)]
