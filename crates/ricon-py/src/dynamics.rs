@@ -3,12 +3,39 @@
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use ricon::arm::dynamics as dyn_;
-use ricon::arm::ArmData;
+use ricon::arm::{ArmData, ArmModel};
 
 use crate::arm::PyArmModel;
-use crate::convert::{map_items, map_stacked};
+use crate::convert::map_stacked;
 
 type Out<'py> = PyResult<Bound<'py, PyArrayDyn<f64>>>;
+
+impl PyArmModel {
+    /// Apply `f(model, data, row, out)` to the arguments side by side (one row of k·n values), on
+    /// one state or a stack of them, with the model's workspace for a single state.
+    fn dynamics<'py, F>(
+        &self,
+        py: Python<'py>,
+        args: &[(&Bound<'py, PyAny>, &str)],
+        out_item: &[usize],
+        f: F,
+    ) -> Out<'py>
+    where
+        F: Fn(&ArmModel, &mut ArmData, &[f64], &mut [f64]) -> ricon::Result<()> + Sync + Send,
+    {
+        let model = &self.model;
+        let mut guard = self.data.lock().expect("workspace lock");
+        map_stacked(
+            py,
+            args,
+            model.dof(),
+            out_item,
+            Some(&mut *guard),
+            || ArmData::new(model),
+            |data, x, y| f(model, data, x, y),
+        )
+    }
+}
 
 #[pymethods]
 impl PyArmModel {
@@ -23,26 +50,13 @@ impl PyArmModel {
         qdd: &Bound<'py, PyAny>,
         actuators: bool,
     ) -> Out<'py> {
-        let (model, n) = (&self.model, self.model.dof());
-        let args = [(q, "q"), (qd, "qd"), (qdd, "qdd")];
-        let mut guard = self.data.lock().expect("workspace lock");
-        map_stacked(
+        let n = self.model.dof();
+        self.dynamics(
             py,
-            &args,
-            n,
+            &[(q, "q"), (qd, "qd"), (qdd, "qdd")],
             &[n],
-            Some(&mut *guard),
-            || ArmData::new(model),
-            |data, x, tau| {
-                dyn_::inverse_dynamics(
-                    model,
-                    data,
-                    &x[..n],
-                    &x[n..2 * n],
-                    &x[2 * n..],
-                    actuators,
-                    tau,
-                )
+            |m, d, x, tau| {
+                dyn_::inverse_dynamics(m, d, &x[..n], &x[n..2 * n], &x[2 * n..], actuators, tau)
             },
         )
     }
@@ -58,26 +72,13 @@ impl PyArmModel {
         tau: &Bound<'py, PyAny>,
         actuators: bool,
     ) -> Out<'py> {
-        let (model, n) = (&self.model, self.model.dof());
-        let args = [(q, "q"), (qd, "qd"), (tau, "tau")];
-        let mut guard = self.data.lock().expect("workspace lock");
-        map_stacked(
+        let n = self.model.dof();
+        self.dynamics(
             py,
-            &args,
-            n,
+            &[(q, "q"), (qd, "qd"), (tau, "tau")],
             &[n],
-            Some(&mut *guard),
-            || ArmData::new(model),
-            |data, x, qdd| {
-                dyn_::forward_dynamics(
-                    model,
-                    data,
-                    &x[..n],
-                    &x[n..2 * n],
-                    &x[2 * n..],
-                    actuators,
-                    qdd,
-                )
+            |m, d, x, qdd| {
+                dyn_::forward_dynamics(m, d, &x[..n], &x[n..2 * n], &x[2 * n..], actuators, qdd)
             },
         )
     }
@@ -91,25 +92,14 @@ impl PyArmModel {
         q: &Bound<'py, PyAny>,
         actuators: bool,
     ) -> Out<'py> {
-        let (model, n) = (&self.model, self.model.dof());
-        let mut guard = self.data.lock().expect("workspace lock");
-        map_items(
-            py,
-            q,
-            "q",
-            &[n],
-            &[n, n],
-            None,
-            Some(&mut *guard),
-            || ArmData::new(model),
-            |data, q, m| {
-                dyn_::mass_matrix(model, data, q, m)?;
-                if actuators {
-                    dyn_::actuator::add_reflected_inertia(model, m);
-                }
-                Ok(())
-            },
-        )
+        let n = self.model.dof();
+        self.dynamics(py, &[(q, "q")], &[n, n], |m, d, q, out| {
+            dyn_::mass_matrix(m, d, q, out)?;
+            if actuators {
+                dyn_::actuator::add_reflected_inertia(m, out);
+            }
+            Ok(())
+        })
     }
 
     /// The Coriolis/centrifugal matrix C(q, q̇) (n, n), or (N, n, n), with Ṁ − 2C skew-symmetric.
@@ -119,35 +109,18 @@ impl PyArmModel {
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> Out<'py> {
-        let (model, n) = (&self.model, self.model.dof());
-        let args = [(q, "q"), (qd, "qd")];
-        let mut guard = self.data.lock().expect("workspace lock");
-        map_stacked(
-            py,
-            &args,
-            n,
-            &[n, n],
-            Some(&mut *guard),
-            || ArmData::new(model),
-            |data, x, c| dyn_::coriolis_matrix(model, data, &x[..n], &x[n..], c),
-        )
+        let n = self.model.dof();
+        self.dynamics(py, &[(q, "q"), (qd, "qd")], &[n, n], |m, d, x, c| {
+            dyn_::coriolis_matrix(m, d, &x[..n], &x[n..], c)
+        })
     }
 
     /// Gravity torques g(q) (n,), or (N, n): the torques that hold the arm still.
     fn gravity_torque<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> Out<'py> {
-        let (model, n) = (&self.model, self.model.dof());
-        let mut guard = self.data.lock().expect("workspace lock");
-        map_items(
-            py,
-            q,
-            "q",
-            &[n],
-            &[n],
-            None,
-            Some(&mut *guard),
-            || ArmData::new(model),
-            |data, q, g| dyn_::gravity_torque(model, data, q, g),
-        )
+        let n = self.model.dof();
+        self.dynamics(py, &[(q, "q")], &[n], |m, d, q, g| {
+            dyn_::gravity_torque(m, d, q, g)
+        })
     }
 
     /// Kinetic and potential energy [T, V] (2,), or (N, 2), of the rigid arm (J, V = 0 with every
@@ -158,20 +131,10 @@ impl PyArmModel {
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> Out<'py> {
-        let (model, n) = (&self.model, self.model.dof());
-        let args = [(q, "q"), (qd, "qd")];
-        let mut guard = self.data.lock().expect("workspace lock");
-        map_stacked(
-            py,
-            &args,
-            n,
-            &[2],
-            Some(&mut *guard),
-            || ArmData::new(model),
-            |data, x, e| {
-                (e[0], e[1]) = dyn_::energy(model, data, &x[..n], &x[n..])?;
-                Ok(())
-            },
-        )
+        let n = self.model.dof();
+        self.dynamics(py, &[(q, "q"), (qd, "qd")], &[2], |m, d, x, e| {
+            (e[0], e[1]) = dyn_::energy(m, d, &x[..n], &x[n..])?;
+            Ok(())
+        })
     }
 }
