@@ -12,38 +12,11 @@ use ricon::arm::{
     self, Actuator, ArmData, ArmModel, Frame, Geometry, Inertial, JointKind, Link, SrGains,
 };
 
-use crate::convert::{batch_of, input, map_items, map_stacked, output};
+use crate::convert::{
+    batch_of, input, map_items, map_stacked, matrix4, output, small_vector, vec_array,
+};
 use crate::errors::{raise, IntoPy};
 use crate::transforms::{get4, put4};
-
-fn small_vector(obj: &Bound<'_, PyAny>, name: &str, len: usize) -> PyResult<Vec<f64>> {
-    let a = input(obj, name)?;
-    let v = a.as_slice()?.to_vec();
-    if v.len() != len || a.ndim() != 1 {
-        return Err(raise(
-            "ShapeError",
-            format!("{name}: expected shape ({len},), got {:?}", a.shape()),
-        ));
-    }
-    ricon::error::check_finite("value", &v).map_err(|_| {
-        raise(
-            "NonFiniteError",
-            format!("{name}: expected finite numbers, got {v:?}"),
-        )
-    })?;
-    Ok(v)
-}
-
-fn matrix4(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Matrix4<f64>> {
-    let a = input(obj, name)?;
-    if a.shape() != [4, 4] {
-        return Err(raise(
-            "ShapeError",
-            format!("{name}: expected shape (4, 4), got {:?}", a.shape()),
-        ));
-    }
-    Ok(get4(a.as_slice()?))
-}
 
 fn array4<'py>(py: Python<'py>, m: &Matrix4<f64>) -> Bound<'py, PyArrayDyn<f64>> {
     let a = PyArrayDyn::<f64>::zeros(py, &[4usize, 4][..], false);
@@ -795,26 +768,15 @@ impl PyArmModel {
                 .into_any()
                 .unbind(),
         };
-        // The result vectors move into numpy without a copy.
-        fn array<T: numpy::Element>(
-            py: Python<'_>,
-            v: Vec<T>,
-            dims: &[usize],
-        ) -> PyResult<Py<PyAny>> {
-            Ok(PyArray1::from_vec(py, v)
-                .reshape(dims.to_vec())?
-                .into_any()
-                .unbind())
-        }
         let sol = PyIkSolution {
-            q: array(py, res.q, &qdims)?,
-            success: array(py, res.success, &dims)?,
-            position_error: array(py, res.position_error, &dims)?,
-            rotation_error: array(py, res.rotation_error, &dims)?,
-            wrist_singular: array(py, res.wrist_singular, &dims)?,
+            q: vec_array(py, res.q, &qdims)?,
+            success: vec_array(py, res.success, &dims)?,
+            position_error: vec_array(py, res.position_error, &dims)?,
+            rotation_error: vec_array(py, res.rotation_error, &dims)?,
+            wrist_singular: vec_array(py, res.wrist_singular, &dims)?,
             config: labels,
             reason: py.None(),
-            failure_code: array(py, res.failure, &dims)?,
+            failure_code: vec_array(py, res.failure, &dims)?,
         };
         Ok(Bound::new(py, sol)?.into_any())
     }

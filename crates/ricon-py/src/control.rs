@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use ricon::control::{self as ctl, ArmController, Setpoint};
 
 use crate::arm::PyArmModel;
-use crate::convert::input;
+use crate::convert::{input, small_vector};
 use crate::errors::{raise, IntoPy};
 
 /// A controller built in Rust, shared behind a lock so Python can step it or hand it to the
@@ -17,11 +17,6 @@ pub struct PyController {
     pub(crate) inner: Mutex<Box<dyn ArmController>>,
     pub(crate) dof: usize,
     name: &'static str,
-}
-
-fn vector(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
-    let a = input(obj, name)?;
-    Ok(a.as_slice()?.to_vec())
 }
 
 impl PyController {
@@ -60,16 +55,8 @@ impl PyController {
         ];
         let v = args
             .iter()
-            .map(|(a, name)| vector(a, name))
+            .map(|(a, name)| small_vector(a, name, n))
             .collect::<PyResult<Vec<_>>>()?;
-        for ((_, name), x) in args.iter().zip(&v) {
-            ricon::error::check_vector("value", x, n).map_err(|_| {
-                raise(
-                    "ShapeError",
-                    format!("{name}: expected {n} finite values, got {x:?}"),
-                )
-            })?;
-        }
         let mut tau = vec![0.0; n];
         let r = Setpoint {
             q: &v[2],
@@ -99,7 +86,7 @@ fn gains(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>> {
     if let Ok(g) = obj.extract::<f64>() {
         return Ok(vec![g; n]);
     }
-    vector(obj, name)
+    small_vector(obj, name, n)
 }
 
 /// The joint count implied by the gains, or `dof` when they are scalars.

@@ -1,6 +1,7 @@
 //! numpy arrays in and out: dtype and layout conversion, shape checks with the argument's name,
 //! `out=` arrays, and batch dispatch with the GIL released.
 
+use nalgebra::Matrix4;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -9,6 +10,7 @@ use ricon::batch::map_rows;
 use ricon::error::ShapeText;
 
 use crate::errors::{raise, IntoPy};
+use crate::transforms::get4;
 
 /// The Python type name of `obj`, for error messages.
 fn type_name(obj: &Bound<'_, PyAny>) -> String {
@@ -304,4 +306,47 @@ fn stack_rows<'py>(
         None => array.into_any(),
         Some(rows) => array.reshape([rows, width])?.into_any(),
     })
+}
+
+/// A (len,) vector of finite numbers.
+pub fn small_vector(obj: &Bound<'_, PyAny>, name: &str, len: usize) -> PyResult<Vec<f64>> {
+    let a = input(obj, name)?;
+    let v = a.as_slice()?.to_vec();
+    if v.len() != len || a.ndim() != 1 {
+        return Err(raise(
+            "ShapeError",
+            format!("{name}: expected shape ({len},), got {:?}", a.shape()),
+        ));
+    }
+    ricon::error::check_finite("value", &v).map_err(|_| {
+        raise(
+            "NonFiniteError",
+            format!("{name}: expected finite numbers, got {v:?}"),
+        )
+    })?;
+    Ok(v)
+}
+
+/// A (4, 4) matrix (not validated as a transform).
+pub fn matrix4(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Matrix4<f64>> {
+    let a = input(obj, name)?;
+    if a.shape() != [4, 4] {
+        return Err(raise(
+            "ShapeError",
+            format!("{name}: expected shape (4, 4), got {:?}", a.shape()),
+        ));
+    }
+    Ok(get4(a.as_slice()?))
+}
+
+/// `v` as a numpy array of shape `dims`, moving the vector in without a copy.
+pub fn vec_array<T: numpy::Element>(
+    py: Python<'_>,
+    v: Vec<T>,
+    dims: &[usize],
+) -> PyResult<Py<PyAny>> {
+    Ok(PyArray1::from_vec(py, v)
+        .reshape(dims.to_vec())?
+        .into_any()
+        .unbind())
 }

@@ -1,6 +1,6 @@
 //! `ricon.sim`: closed-loop simulation with the whole loop in Rust.
 
-use numpy::{PyArray1, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PyTuple};
 use ricon::control::{ArmController, Setpoint};
@@ -8,7 +8,7 @@ use ricon::sim::{self, Integrator, SimOptions};
 
 use crate::arm::PyArmModel;
 use crate::control::PyController;
-use crate::convert::input;
+use crate::convert::{input, vec_array};
 use crate::errors::{raise, IntoPy};
 
 /// Samples of a simulation, one per control step: t (K,), and q, qd, qdd, tau, error (q_d − q)
@@ -131,17 +131,6 @@ fn reference_rows(
     Ok(out)
 }
 
-fn array<'py>(py: Python<'py>, v: Vec<f64>, n: Option<usize>) -> PyResult<Py<PyAny>> {
-    let a = PyArray1::from_vec(py, v);
-    Ok(match n {
-        None => a.into_any().unbind(),
-        Some(n) => {
-            let rows = a.len() / n;
-            a.reshape([rows, n])?.into_any().unbind()
-        }
-    })
-}
-
 /// Simulate `robot` under `controller` (a ricon.control controller, run entirely in Rust, or a
 /// Python callable f(t, q, qd, q_d, qd_d, qdd_d) -> tau) along `reference`, one control step of
 /// `dt` seconds per reference row. `method` is "rk4", "euler" (semi-implicit) or "dopri5"
@@ -236,13 +225,14 @@ pub fn simulate(
         ));
     }
     .py_err()?;
+    let (k, rows) = (result.t.len(), [result.t.len(), n]);
     Ok(PySimResult {
-        t: array(py, result.t, None)?,
-        q: array(py, result.q, Some(n))?,
-        qd: array(py, result.qd, Some(n))?,
-        qdd: array(py, result.qdd, Some(n))?,
-        tau: array(py, result.tau, Some(n))?,
-        error: array(py, result.error, Some(n))?,
-        energy: array(py, result.energy, None)?,
+        t: vec_array(py, result.t, &[k])?,
+        q: vec_array(py, result.q, &rows)?,
+        qd: vec_array(py, result.qd, &rows)?,
+        qdd: vec_array(py, result.qdd, &rows)?,
+        tau: vec_array(py, result.tau, &rows)?,
+        error: vec_array(py, result.error, &rows)?,
+        energy: vec_array(py, result.energy, &[k])?,
     })
 }

@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use ricon::spatial::{self, transform::ROTATION_TOLERANCE, Differential};
 use ricon::{Error, Result};
 
-use crate::convert::{input, map_items, scalar};
+use crate::convert::{input, map_items, matrix4, scalar, small_vector};
 use crate::errors::{raise, IntoPy};
 
 /// Copy a matrix into a row-major slice.
@@ -178,15 +178,7 @@ fn rot<'py>(
     theta: &Bound<'py, PyAny>,
     out: Option<&Bound<'py, PyAny>>,
 ) -> Out<'py> {
-    let k = input(axis, "axis")?;
-    let k = k.as_slice()?;
-    if k.len() != 3 {
-        return Err(raise(
-            "ShapeError",
-            format!("axis: expected shape (3,), got {} values", k.len()),
-        ));
-    }
-    finite(k, "axis").py_err()?;
+    let k = small_vector(axis, "axis", 3)?;
     let k = Vector3::new(k[0], k[1], k[2]);
     let norm = k.norm();
     if norm < 1e-12 {
@@ -437,14 +429,7 @@ fn delta<'py>(
 }
 
 fn single_transform(t: &Bound<'_, PyAny>, name: &'static str) -> PyResult<Matrix4<f64>> {
-    let a = input(t, name)?;
-    if a.shape() != [4, 4] {
-        return Err(raise(
-            "ShapeError",
-            format!("{name}: expected shape (4, 4), got {:?}", a.shape()),
-        ));
-    }
-    let m = get4(a.as_slice()?);
+    let m = matrix4(t, name)?;
     spatial::check_transform(name, &m, ROTATION_TOLERANCE).py_err()?;
     Ok(m)
 }
@@ -462,16 +447,8 @@ fn delta_to_frame<'py>(
     motion6: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let t = single_transform(t, "T")?;
-    let m = input(motion6, "motion")?;
-    let m = m.as_slice()?;
-    if m.len() != 6 {
-        return Err(raise(
-            "ShapeError",
-            format!("motion: expected shape (6,), got {} values", m.len()),
-        ));
-    }
-    finite(m, "motion").py_err()?;
-    Ok(motion_out(py, &spatial::delta_to_frame(&t, &motion(m))))
+    let m = small_vector(motion6, "motion", 6)?;
+    Ok(motion_out(py, &spatial::delta_to_frame(&t, &motion(&m))))
 }
 
 /// The base-frame differential motion [d; δ] taking T0 to the nearby T1 (first order).

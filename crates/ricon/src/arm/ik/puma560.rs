@@ -103,8 +103,8 @@ impl Config {
 
     /// The three-letter label, such as "lun".
     pub fn label(&self) -> &'static str {
-        const LABELS: [&str; 8] = ["ldn", "ldf", "lun", "luf", "rdn", "rdf", "run", "ruf"];
-        LABELS[(self.right as usize) << 2 | (self.up as usize) << 1 | self.flip as usize]
+        const LABELS: [&str; 8] = ["lun", "luf", "ldn", "ldf", "run", "ruf", "rdn", "rdf"];
+        LABELS[self.index()]
     }
 
     /// Index in [`Config::ALL`].
