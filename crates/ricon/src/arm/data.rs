@@ -67,15 +67,4 @@ impl ArmData {
             zeros: vec![0.0; n],
         }
     }
-
-    /// Frames 0..=n from the last call that computes them all (`link_frames`, the Jacobians, the
-    /// IK residuals); `forward_kinematics` computes only the tool pose.
-    pub fn frames(&self) -> &[Pose] {
-        &self.frames
-    }
-
-    /// Tool pose from the last call that filled the frames.
-    pub fn tool(&self) -> &Pose {
-        &self.tool
-    }
 }

@@ -27,10 +27,6 @@ impl Pd {
             tau[i] = self.kp[i] * (r.q[i] - q[i]) + self.kd[i] * (r.qd[i] - qd[i]);
         }
     }
-
-    pub fn dof(&self) -> usize {
-        self.kp.len()
-    }
 }
 
 impl ArmController for Pd {
