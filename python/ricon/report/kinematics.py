@@ -20,7 +20,8 @@ SR_W0 = 4e-3
 
 
 def _deg(q: np.ndarray) -> list[str]:
-    return [f"{np.degrees(v):7.2f}" for v in q]
+    """Degrees to two decimals, with round-off below the last digit shown as 0.00, not -0.00."""
+    return [f"{d if abs(d) >= 5e-3 else 0.0:7.2f}" for d in np.degrees(q)]
 
 
 def named_configurations(ctx: Context, puma: ricon.ArmModel) -> Section:
