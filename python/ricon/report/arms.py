@@ -97,38 +97,70 @@ def singular_section(ctx: Context) -> tuple[Section, list[str]]:
     return Section("Near singularities", text, ctx.save(fig, "arms_singular.png")), lines
 
 
+def _held_out_error(model, real, held: np.ndarray) -> np.ndarray:
+    truth = real.forward_kinematics(held)[:, :3, 3]
+    return np.linalg.norm(model.forward_kinematics(held)[:, :3, 3] - truth, axis=1)
+
+
 def calibration_section(ctx: Context) -> tuple[Section, list[str]]:
     import matplotlib.pyplot as plt
 
     puma = models.puma560()
     rng = np.random.default_rng(3)
     real = calibration.perturbed(puma, rng.uniform(-2e-3, 2e-3, (6, 4)))
+
+    def measure(qs: np.ndarray) -> np.ndarray:
+        return real.forward_kinematics(qs)[:, :3, 3] + rng.normal(0, 2e-5, (len(qs), 3))
+
     qs = rng.uniform(-1.5, 1.5, (60, 6))
-    points = real.forward_kinematics(qs)[:, :3, 3] + rng.normal(0, 2e-5, (60, 3))
-    cal = calibration.identify(puma, qs, points)
+    cal = calibration.identify(puma, qs, measure(qs))
     held = rng.uniform(-1.5, 1.5, (200, 6))
-    truth = real.forward_kinematics(held)[:, :3, 3]
-    before = np.linalg.norm(puma.forward_kinematics(held)[:, :3, 3] - truth, axis=1)
-    after = np.linalg.norm(cal.model.forward_kinematics(held)[:, :3, 3] - truth, axis=1)
-    fig, ax = plt.subplots(figsize=(10, 5))
+    before = _held_out_error(puma, real, held)
+    after = _held_out_error(cal.model, real, held)
+    # Few measurements: chosen from 500 candidates against drawn at random.
+    candidates = rng.uniform(-1.5, 1.5, (500, 6))
+    counts = [6, 8, 10, 15, 20, 30]
+    chosen, drawn = [], []
+
+    def error(qs: np.ndarray) -> float:
+        return _held_out_error(calibration.identify(puma, qs, measure(qs)).model, real, held).mean()
+
+    for k in counts:
+        pick = candidates[calibration.select_poses(puma, candidates, k)]
+        chosen.append(np.median([error(pick) for _ in range(8)]))
+        drawn.append(
+            np.median([error(candidates[rng.choice(500, k, replace=False)]) for _ in range(8)])
+        )
+    ratio = np.array(drawn) / np.array(chosen)
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 4.8))
     bins = np.logspace(-6, -1.5, 50)
     ax.hist(before, bins=bins, alpha=0.7, label="nominal model")
-    ax.hist(after, bins=bins, alpha=0.7, label="identified model")
+    ax.hist(after, bins=bins, alpha=0.7, label="identified from 60 positions")
     ax.set_xscale("log")
     ax.set_xlabel("position error on 200 held-out poses (m)")
     ax.set_ylabel("poses")
     ax.legend()
-    ax.grid(True, alpha=0.3)
+    bx.semilogy(counts, np.array(drawn) * 1e6, "o-", label="random poses")
+    bx.semilogy(counts, np.array(chosen) * 1e6, "s-", label="chosen by select_poses")
+    bx.set_xlabel("measured poses K")
+    bx.set_ylabel("mean held-out position error (µm),\nmedian of 8 noise draws")
+    bx.legend()
+    for axis in (ax, bx):
+        axis.grid(True, alpha=0.3)
     cut = 1 - after.mean() / before.mean()
     text = (
-        "<p>A PUMA with errors of up to 2 mm and 2 mrad on every DH parameter, measured at 60 "
-        "poses with 20 µm noise: the identification (iterated minimum-norm least squares, "
-        f"{cal.rank} identifiable directions, observability index {cal.observability:.3f}) cuts "
-        f"the held-out position error by {cut:.1%}.</p>"
+        "<p>A PUMA with errors of up to 2 mm and 2 mrad on every DH parameter, measured with "
+        "20 µm noise. Left: from 60 random poses the identification (iterated least squares in "
+        f"the {cal.rank} directions identifiable from positions, observability index "
+        f"{cal.observability:.3f}) cuts the held-out position error by {cut:.1%}. Right: with few "
+        "measurements, the poses chosen by <code>select_poses</code> (greedy D-optimal picks from "
+        f"500 candidates) leave up to {ratio.max():.1f}× less error than random ones; the gain "
+        "shrinks as more poses are measured.</p>"
     )
     lines = [
         f"calibration: held-out error {before.mean() * 1e3:.2f} mm → {after.mean() * 1e6:.1f} µm "
-        f"({cut:.1%} less), rank {cal.rank}, O₁ {cal.observability:.3f}"
+        f"({cut:.1%} less), rank {cal.rank}, O₁ {cal.observability:.3f}; chosen poses up to "
+        f"{ratio.max():.1f}× better than random"
     ]
     return Section("Calibration", text, ctx.save(fig, "arms_calibration.png")), lines
 

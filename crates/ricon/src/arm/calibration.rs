@@ -1,21 +1,24 @@
 //! Kinematic calibration and compensation (SCOPE 2.12): identify errors of an arm's DH parameters
-//! from measured tool positions (or poses) by linearised least squares, iterated (Gauss–Newton);
-//! rate the measurement set by its observability index; and compensate commanded joints so the
-//! real arm reaches the nominal pose.
+//! from measured tool positions or whole poses by linearised least squares, iterated
+//! (Gauss–Newton); rate a set of configurations by its observability index and choose the
+//! configurations to measure; and compensate commanded joints so the real arm reaches the nominal
+//! pose.
 //!
 //! Parameters are four per link, [a, α, d, θ-offset] of its standard or modified DH row. The
 //! identification Jacobian is taken by central differences of the forward kinematics; the step is
-//! the minimum-norm least-squares solution (SVD, relative cutoff 1e-9), so parameters the
-//! measurements cannot tell apart (e.g. a d shared by two parallel joints) are left at their
-//! nominal values instead of drifting. The observability index O₁ = (σ₁⋯σ_m)^{1/m}/√K of Borm &
+//! a least-squares solution within the directions identifiable at the nominal model (SVD,
+//! relative cutoff 1e-9), so parameters the measurements cannot tell apart (e.g. a d shared by
+//! two parallel joints) are left at their nominal values instead of drifting. The observability index O₁ = (σ₁⋯σ_m)^{1/m}/√K of Borm &
 //! Menq (1991) over the m identifiable directions rates a set of K measurements: larger is better.
+//! Poses are chosen greedily for D-optimality (the largest det JᵀJ), which raises O₁ too.
 
-use nalgebra::{DMatrix, DVector, Matrix4};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4};
 
 use super::ik::numeric::{solve, NumericOptions};
 use super::kinematics::forward_kinematics;
 use super::{ArmData, ArmModel, Geometry};
-use crate::error::{check_vector, Error, Result};
+use crate::error::{check_vector, invalid, Error, Result};
+use crate::spatial::{angle_axis, check_transform};
 
 /// Parameters per link.
 pub const PER_LINK: usize = 4;
@@ -52,6 +55,43 @@ pub fn perturbed(model: &ArmModel, delta: &[f64]) -> Result<ArmModel> {
     model.with_links(links)
 }
 
+/// What the measurements are: tool positions, or whole tool poses whose orientation error
+/// (rad) is weighted by `length` (m per rad) so both parts of a residual share one unit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Measure {
+    Positions,
+    Poses { length: f64 },
+}
+
+impl Measure {
+    /// Residual rows per measurement.
+    pub fn rows(self) -> usize {
+        match self {
+            Measure::Positions => 3,
+            Measure::Poses { .. } => 6,
+        }
+    }
+
+    /// Values per measurement in the measured array: a position, or a row-major 4×4 pose.
+    pub fn width(self) -> usize {
+        match self {
+            Measure::Positions => 3,
+            Measure::Poses { .. } => 16,
+        }
+    }
+
+    fn check(self) -> Result<()> {
+        match self {
+            Measure::Poses { length } if !(length.is_finite() && length > 0.0) => Err(invalid(
+                "length",
+                "a positive finite weight (m per rad)",
+                length.to_string(),
+            )),
+            _ => Ok(()),
+        }
+    }
+}
+
 /// What an identification found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Calibration {
@@ -61,58 +101,102 @@ pub struct Calibration {
     /// RMS position residual (m) before and after, over the measurements.
     pub rms_before: f64,
     pub rms_after: f64,
+    /// RMS orientation residual (rad) before and after, when poses were measured.
+    pub rms_rotation: Option<(f64, f64)>,
     /// Gauss–Newton iterations, the identifiable directions m and the observability index O₁.
     pub iterations: usize,
     pub rank: usize,
     pub observability: f64,
 }
 
-/// Residuals p_measured − p(q) (3 per measurement) of `model`.
+/// How well a set of configurations exposes the parameters: the identifiable directions m and
+/// the Borm–Menq index O₁.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Observability {
+    pub rank: usize,
+    pub index: f64,
+}
+
+/// Singular values kept as identifiable: above this fraction of the largest.
+const CUTOFF: f64 = 1e-9;
+
+impl Observability {
+    fn of(singular_values: &DVector<f64>, measurements: usize) -> Self {
+        let top = singular_values.max();
+        let kept: Vec<f64> = singular_values
+            .iter()
+            .copied()
+            .filter(|s| *s > CUTOFF * top)
+            .collect();
+        let rank = kept.len();
+        let mean_log = kept.iter().map(|s| s.ln()).sum::<f64>() / rank.max(1) as f64;
+        Observability {
+            rank,
+            index: mean_log.exp() / (measurements as f64).sqrt(),
+        }
+    }
+}
+
+/// Residuals measured − predicted of `model` (Measure::rows per configuration): the position
+/// difference, then for poses the rotation vector of R_measured·Rᵀ times the length weight.
 fn residuals(
     model: &ArmModel,
-    data: &mut ArmData,
     qs: &[f64],
-    points: &[f64],
+    measure: Measure,
+    measured: &[f64],
     out: &mut [f64],
 ) -> Result<()> {
-    let n = model.dof();
+    let (n, rows, width) = (model.dof(), measure.rows(), measure.width());
+    let mut data = ArmData::new(model);
     for (k, q) in qs.chunks(n).enumerate() {
-        let t = forward_kinematics(model, data, q)?;
+        let t = forward_kinematics(model, &mut data, q)?;
+        let (m, r) = (&measured[width * k..], &mut out[rows * k..rows * (k + 1)]);
+        let position = |c: usize| if width == 3 { m[c] } else { m[4 * c + 3] };
         for c in 0..3 {
-            out[3 * k + c] = points[3 * k + c] - t[(c, 3)];
+            r[c] = position(c) - t[(c, 3)];
+        }
+        if let Measure::Poses { length } = measure {
+            let rm = Matrix3::from_fn(|i, j| m[4 * i + j]);
+            let rt = t.fixed_view::<3, 3>(0, 0);
+            let (angle, axis) = angle_axis(&(rm * rt.transpose()));
+            for c in 0..3 {
+                r[3 + c] = length * angle * axis[c];
+            }
         }
     }
     Ok(())
 }
 
-/// The identification Jacobian ∂p/∂δ (3K × PER_LINK·n) at `delta`, by central differences.
-fn jacobian(model: &ArmModel, delta: &[f64], qs: &[f64], rows: usize) -> Result<DMatrix<f64>> {
-    let cols = delta.len();
-    let mut j = DMatrix::zeros(rows, cols);
+/// The identification Jacobian ∂r/∂δ (rows × PER_LINK·n) of the residuals at `delta`, by
+/// central differences.
+fn jacobian(
+    model: &ArmModel,
+    delta: &[f64],
+    qs: &[f64],
+    measure: Measure,
+    measured: &[f64],
+) -> Result<DMatrix<f64>> {
+    let rows = measure.rows() * (qs.len() / model.dof());
+    let mut j = DMatrix::zeros(rows, delta.len());
     let (mut plus, mut minus) = (vec![0.0; rows], vec![0.0; rows]);
-    let zeros = vec![0.0; rows];
     let mut d = delta.to_vec();
-    for c in 0..cols {
-        let h = 1e-7;
+    let h = 1e-7;
+    for c in 0..delta.len() {
         d[c] = delta[c] + h;
-        let m = perturbed(model, &d)?;
-        residuals(&m, &mut ArmData::new(&m), qs, &zeros, &mut plus)?;
+        residuals(&perturbed(model, &d)?, qs, measure, measured, &mut plus)?;
         d[c] = delta[c] - h;
-        let m = perturbed(model, &d)?;
-        residuals(&m, &mut ArmData::new(&m), qs, &zeros, &mut minus)?;
+        residuals(&perturbed(model, &d)?, qs, measure, measured, &mut minus)?;
         d[c] = delta[c];
         for r in 0..rows {
-            // residuals() gives −p, so ∂p/∂δ = −(plus − minus)/2h.
-            j[(r, c)] = -(plus[r] - minus[r]) / (2.0 * h);
+            j[(r, c)] = (plus[r] - minus[r]) / (2.0 * h);
         }
     }
     Ok(j)
 }
 
-/// Identify `nominal`'s DH errors from measured tool positions `points` (K × 3) at the joint
-/// configurations `qs` (K × n).
-pub fn identify(nominal: &ArmModel, qs: &[f64], points: &[f64]) -> Result<Calibration> {
-    let n = nominal.dof();
+/// The number of configurations K in `qs` (K × n), checked.
+fn configurations(model: &ArmModel, qs: &[f64]) -> Result<usize> {
+    let n = model.dof();
     let k = qs.len() / n.max(1);
     if k == 0 || qs.len() != k * n {
         return Err(Error::Shape {
@@ -122,58 +206,177 @@ pub fn identify(nominal: &ArmModel, qs: &[f64], points: &[f64]) -> Result<Calibr
         });
     }
     check_vector("qs", qs, k * n)?;
-    check_vector("points", points, 3 * k)?;
-    let rows = 3 * k;
-    let mut delta = vec![0.0; PER_LINK * n];
-    let mut r = vec![0.0; rows];
-    residuals(nominal, &mut ArmData::new(nominal), qs, points, &mut r)?;
-    let rms = |r: &[f64]| (r.iter().map(|x| x * x).sum::<f64>() / k as f64).sqrt();
-    let rms_before = rms(&r);
-    let (mut rank, mut observability, mut iterations) = (0, 0.0, 0);
+    Ok(k)
+}
+
+/// The measured values the nominal model predicts, so residuals at δ = 0 vanish: only the
+/// Jacobian is wanted from them.
+fn predicted(model: &ArmModel, qs: &[f64], measure: Measure) -> Result<Vec<f64>> {
+    let n = model.dof();
+    let mut data = ArmData::new(model);
+    let mut out = Vec::with_capacity(measure.width() * qs.len() / n);
+    for q in qs.chunks(n) {
+        let t = forward_kinematics(model, &mut data, q)?;
+        match measure {
+            Measure::Positions => out.extend((0..3).map(|c| t[(c, 3)])),
+            Measure::Poses { .. } => out.extend((0..16).map(|i| t[(i / 4, i % 4)])),
+        }
+    }
+    Ok(out)
+}
+
+/// The observability of the configurations `qs` (K × n) for `model` measured as `measure`.
+pub fn observability(model: &ArmModel, qs: &[f64], measure: Measure) -> Result<Observability> {
+    measure.check()?;
+    let k = configurations(model, qs)?;
+    let zero = vec![0.0; PER_LINK * model.dof()];
+    let j = jacobian(model, &zero, qs, measure, &predicted(model, qs, measure)?)?;
+    Ok(Observability::of(&j.singular_values(), k))
+}
+
+/// Choose `count` of the `candidates` (K × n) to measure: greedy D-optimal design, each pick
+/// the candidate that most raises log det(Σ JₖᵀJₖ + εI) (by the determinant lemma, from an
+/// r×r determinant per candidate). Returns candidate indices in the order picked.
+pub fn select_poses(
+    model: &ArmModel,
+    candidates: &[f64],
+    count: usize,
+    measure: Measure,
+) -> Result<Vec<usize>> {
+    measure.check()?;
+    let k = configurations(model, candidates)?;
+    if count == 0 || count > k {
+        return Err(invalid(
+            "count",
+            format!("between 1 and the {k} candidates"),
+            count.to_string(),
+        ));
+    }
+    let zero = vec![0.0; PER_LINK * model.dof()];
+    let measured = predicted(model, candidates, measure)?;
+    let j = jacobian(model, &zero, candidates, measure, &measured)?;
+    let (r, p) = (measure.rows(), zero.len());
+    let blocks: Vec<DMatrix<f64>> = (0..k).map(|c| j.rows(r * c, r).into_owned()).collect();
+    // ε keeps the information matrix invertible while parameters are still unseen; it is far
+    // below any identifiable direction's contribution, so it only breaks ties among those.
+    let eps = 1e-12 * j.norm_squared() / k as f64;
+    if eps == 0.0 {
+        return Err(Error::Singular {
+            what: "identification Jacobian",
+            detail: "no parameter moves the measurements at any candidate".into(),
+        });
+    }
+    let mut info = DMatrix::<f64>::identity(p, p) * eps;
+    let mut chosen = Vec::with_capacity(count);
+    let mut free = vec![true; k];
+    for _ in 0..count {
+        let inv = info
+            .clone()
+            .cholesky()
+            .ok_or(Error::Singular {
+                what: "information matrix",
+                detail: "lost positive definiteness".into(),
+            })?
+            .inverse();
+        let gain = |b: &DMatrix<f64>| {
+            (DMatrix::identity(r, r) + b * &inv * b.transpose())
+                .determinant()
+                .ln()
+        };
+        let best = (0..k)
+            .filter(|&c| free[c])
+            .map(|c| (c, gain(&blocks[c])))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("count ≤ candidates leaves one free");
+        free[best.0] = false;
+        chosen.push(best.0);
+        info += blocks[best.0].transpose() * &blocks[best.0];
+    }
+    Ok(chosen)
+}
+
+/// Identify `nominal`'s DH errors from measurements `measured` (K × Measure::width) at the joint
+/// configurations `qs` (K × n).
+pub fn identify(
+    nominal: &ArmModel,
+    qs: &[f64],
+    measure: Measure,
+    measured: &[f64],
+) -> Result<Calibration> {
+    measure.check()?;
+    let k = configurations(nominal, qs)?;
+    check_vector("measured", measured, measure.width() * k)?;
+    if let Measure::Poses { .. } = measure {
+        for pose in measured.chunks(16) {
+            check_transform("measured", &Matrix4::from_row_slice(pose), 1e-6)?;
+        }
+    }
+    let rows = measure.rows();
+    let mut delta = vec![0.0; PER_LINK * nominal.dof()];
+    let mut r = vec![0.0; rows * k];
+    residuals(nominal, qs, measure, measured, &mut r)?;
+    let before = rms(&r, rows);
+    // The identifiable directions V (p × m) are fixed at the nominal model, and every step stays
+    // in their span: a direction the nominal geometry cannot see (d₂ + d₃ of parallel joints)
+    // is only weakly visible once the errors tilt those axes, and would soak up the noise.
+    let svd = jacobian(nominal, &delta, qs, measure, measured)?.svd(false, true);
+    let observed = Observability::of(&svd.singular_values, k);
+    let v_t = svd.v_t.expect("SVD asked for Vᵀ");
+    let top = svd.singular_values.max();
+    let kept: Vec<usize> = (0..svd.singular_values.len())
+        .filter(|&i| svd.singular_values[i] > CUTOFF * top)
+        .collect();
+    let v = v_t.select_rows(&kept).transpose();
+    let mut iterations = 0;
     for it in 0..20 {
         iterations = it + 1;
-        let j = jacobian(nominal, &delta, qs, rows)?;
-        let svd = j.svd(true, true);
-        let top = svd.singular_values.max();
-        let kept: Vec<f64> = svd
-            .singular_values
-            .iter()
-            .copied()
-            .filter(|s| *s > 1e-9 * top)
-            .collect();
-        rank = kept.len();
-        observability = kept
-            .iter()
-            .map(|s| s.ln())
-            .sum::<f64>()
-            .exp()
-            .powf(1.0 / rank.max(1) as f64)
-            / (k as f64).sqrt();
-        let step = svd
-            .solve(&DVector::from_column_slice(&r), 1e-9 * top)
+        let j = jacobian(nominal, &delta, qs, measure, measured)? * &v;
+        let step = j
+            .svd(true, true)
+            .solve(&DVector::from_column_slice(&r), CUTOFF * top)
             .map_err(|e| Error::Singular {
                 what: "identification Jacobian",
                 detail: e.to_string(),
             })?;
+        let step = &v * step;
         for (d, s) in delta.iter_mut().zip(step.iter()) {
-            *d += s;
+            *d -= s;
         }
-        let m = perturbed(nominal, &delta)?;
-        residuals(&m, &mut ArmData::new(&m), qs, points, &mut r)?;
+        residuals(&perturbed(nominal, &delta)?, qs, measure, measured, &mut r)?;
         if step.norm() < 1e-12 {
             break;
         }
     }
-    let model = perturbed(nominal, &delta)?;
+    let after = rms(&r, rows);
+    let rms_rotation = match measure {
+        Measure::Positions => None,
+        Measure::Poses { length } => Some((before.1 / length, after.1 / length)),
+    };
     Ok(Calibration {
-        rms_after: rms(&r),
+        model: perturbed(nominal, &delta)?,
         delta,
-        model,
-        rms_before,
+        rms_before: before.0,
+        rms_after: after.0,
+        rms_rotation,
         iterations,
-        rank,
-        observability,
+        rank: observed.rank,
+        observability: observed.index,
     })
+}
+
+/// RMS over the measurements of the position part and of the (weighted) rotation part of
+/// residuals laid out `rows` per measurement.
+fn rms(r: &[f64], rows: usize) -> (f64, f64) {
+    let k = (r.len() / rows) as f64;
+    let part = |range: std::ops::Range<usize>| {
+        let sum: f64 = r
+            .chunks(rows)
+            .flat_map(|m| m[range.clone()].iter())
+            .map(|x| x * x)
+            .sum();
+        (sum / k).sqrt()
+    };
+    (part(0..3), part(3..rows))
 }
 
 /// Commanded joints that bring the `real` (identified) arm to the pose the `nominal` model
