@@ -58,3 +58,20 @@ def test_link_tables_round_trip(tmp_path):
     bad.write_text('name = "x"\n[[link]]\nform = "dh"\nkind = "ball"\n')
     with pytest.raises(ModelError, match="ball"):
         ricon.models.from_link_table(bad)
+
+
+def test_urdf_written_back_reads_to_the_same_arm(tmp_path):
+    puma = ricon.models.puma560(pedestal=True)
+    path = tmp_path / "puma.urdf"
+    text = puma.to_urdf(path)
+    assert path.read_text() == text and "<robot" in text
+    back = ricon.models.from_urdf(path)
+    rng = np.random.default_rng(3)
+    q, qd, qdd = rng.uniform(-1, 1, (3, 20, 6))
+    np.testing.assert_allclose(back.forward_kinematics(q), puma.forward_kinematics(q), atol=1e-12)
+    np.testing.assert_allclose(back.mass_matrix(q), puma.mass_matrix(q), atol=1e-12)
+    np.testing.assert_allclose(
+        back.inverse_dynamics(q, qd, qdd), puma.inverse_dynamics(q, qd, qdd), atol=1e-11
+    )
+    with pytest.raises(ModelError, match="cannot write"):
+        puma.to_urdf(tmp_path / "missing" / "x.urdf")

@@ -3,11 +3,31 @@
 use pyo3::prelude::*;
 
 use crate::arm::PyArmModel;
+use crate::errors::{raise, IntoPy};
 
 /// The canonical PUMA 560 (see the ricon.models documentation for the source of every number).
 #[pyfunction]
 pub fn puma560() -> PyArmModel {
     PyArmModel::from_model(ricon::arm::models::puma560())
+}
+
+/// The text of the file at `path`, or ModelError naming the file and `what` it should hold.
+fn read_text(path: &std::path::Path, what: &str) -> PyResult<String> {
+    std::fs::read_to_string(path).map_err(|e| {
+        raise(
+            "ModelError",
+            format!("{what} {}: cannot read the file: {e}", path.display()),
+        )
+    })
+}
+
+/// `text`, also written to `path` when given.
+fn written(text: String, path: Option<std::path::PathBuf>) -> PyResult<String> {
+    if let Some(p) = path {
+        std::fs::write(&p, &text)
+            .map_err(|e| raise("ModelError", format!("{}: cannot write: {e}", p.display())))?;
+    }
+    Ok(text)
 }
 
 /// A serial arm read from the URDF file at `path`, from link `base` to link `tip` (None: the root,
@@ -20,14 +40,8 @@ pub fn from_urdf(
     base: Option<&str>,
     tip: Option<&str>,
 ) -> PyResult<PyArmModel> {
-    use crate::errors::{raise, IntoPy};
+    let text = read_text(&path, "URDF")?;
     let source = path.display().to_string();
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        raise(
-            "ModelError",
-            format!("URDF {source}: cannot read the file: {e}"),
-        )
-    })?;
     let model = ricon::arm::urdf::from_urdf(&text, &source, base, tip).py_err()?;
     Ok(PyArmModel::from_model(model))
 }
@@ -36,14 +50,8 @@ pub fn from_urdf(
 /// writes); raises ModelError naming the file and what is wrong.
 #[pyfunction]
 pub fn from_link_table(path: std::path::PathBuf) -> PyResult<PyArmModel> {
-    use crate::errors::{raise, IntoPy};
+    let text = read_text(&path, "link table")?;
     let source = path.display().to_string();
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        raise(
-            "ModelError",
-            format!("link table {source}: cannot read the file: {e}"),
-        )
-    })?;
     let model = ricon::arm::link_table::read(&text, &source).py_err()?;
     Ok(PyArmModel::from_model(model))
 }
@@ -54,12 +62,15 @@ impl PyArmModel {
     /// with `ricon.models.from_link_table`.
     #[pyo3(signature = (path=None))]
     fn to_link_table(&self, path: Option<std::path::PathBuf>) -> PyResult<String> {
-        use crate::errors::{raise, IntoPy};
-        let text = ricon::arm::link_table::write(&self.model).py_err()?;
-        if let Some(p) = path {
-            std::fs::write(&p, &text)
-                .map_err(|e| raise("ModelError", format!("{}: cannot write: {e}", p.display())))?;
-        }
-        Ok(text)
+        written(ricon::arm::link_table::write(&self.model).py_err()?, path)
+    }
+
+    /// The arm as URDF (the text, also written to `path` when given): links `<name>_base`,
+    /// `link1`…`linkN`, `<name>_tool`. Each joint turns about its own z; the actuator model,
+    /// gravity and named configurations are not written (URDF has no place for them; the link
+    /// table keeps them). Raises ModelError for limits URDF cannot hold (one finite, one not).
+    #[pyo3(signature = (path=None))]
+    fn to_urdf(&self, path: Option<std::path::PathBuf>) -> PyResult<String> {
+        written(ricon::arm::urdf::to_urdf(&self.model).py_err()?, path)
     }
 }

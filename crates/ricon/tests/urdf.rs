@@ -1,14 +1,17 @@
 //! URDF import: the folded chain equals the plain product of the file's joint transforms, the
 //! dynamics of the imported arms pass RNEA = Lagrange–Euler and keep the file's total moving mass,
-//! and malformed files or chains are refused with the reason.
+//! and malformed files or chains are refused with the reason; written back, every arm's file
+//! gives the same tool pose by the plain product, and reads back to the same kinematics and
+//! dynamics.
 
 mod common;
 
-use nalgebra::{Matrix4, Vector3};
+use nalgebra::{Matrix3, Matrix4, Vector3};
 use rand::Rng;
-use ricon::arm::dynamics::{inverse_dynamics, lagrange_euler};
-use ricon::arm::urdf::from_urdf;
-use ricon::arm::{forward_kinematics, ArmData};
+use ricon::arm::dynamics::{inverse_dynamics, lagrange_euler, mass_matrix};
+use ricon::arm::models::puma560;
+use ricon::arm::urdf::{from_urdf, to_urdf};
+use ricon::arm::{forward_kinematics, jacobian, ArmData, ArmModel, Frame, JointKind};
 use ricon::spatial::{homogeneous, rot_axis, rpy};
 use ricon::Error;
 
@@ -18,7 +21,8 @@ fn read(name: &str) -> String {
 }
 
 /// The tool pose by multiplying the joint transforms along the named chain, straight from the
-/// parsed file: origin · Rot(axis, q) per moving joint, origin per fixed joint.
+/// parsed file: origin · Rot(axis, q) per revolute joint, origin · Trans(axis·q) per prismatic
+/// one, origin per fixed joint.
 fn naive_fk(text: &str, base: &str, tip: &str, q: &[f64]) -> Matrix4<f64> {
     let robot = urdf_rs::read_from_string(text).unwrap();
     let mut chain = Vec::new();
@@ -36,7 +40,10 @@ fn naive_fk(text: &str, base: &str, tip: &str, q: &[f64]) -> Matrix4<f64> {
         t *= homogeneous(&rpy(o.rpy[0], o.rpy[1], o.rpy[2]), &Vector3::from(o.xyz.0));
         if j.joint_type != urdf_rs::JointType::Fixed {
             let axis = Vector3::from(j.axis.xyz.0).normalize();
-            t *= homogeneous(&rot_axis(&axis, q[k]), &Vector3::zeros());
+            t *= match j.joint_type {
+                urdf_rs::JointType::Prismatic => homogeneous(&Matrix3::identity(), &(axis * q[k])),
+                _ => homogeneous(&rot_axis(&axis, q[k]), &Vector3::zeros()),
+            };
             k += 1;
         }
     }
@@ -133,4 +140,88 @@ fn malformed_files_and_chains_are_refused_with_the_reason() {
     let floating = r#"<robot name="f"><link name="a"/><link name="b"/>
         <joint name="j" type="floating"><parent link="a"/><child link="b"/></joint></robot>"#;
     assert!(model_detail(from_urdf(floating, "f", None, None)).contains("not supported"));
+}
+
+/// FK, base Jacobian, RNEA and M of two arms on seeded random states, largest difference.
+fn largest_difference(a: &ArmModel, b: &ArmModel, seed: u64) -> f64 {
+    let n = a.dof();
+    let (mut da, mut db) = (ArmData::new(a), ArmData::new(b));
+    let mut rng = common::rng(seed);
+    let mut worst = 0.0_f64;
+    for _ in 0..20 {
+        let q: Vec<f64> = (0..n).map(|_| rng.gen_range(-0.9..0.9)).collect();
+        let qd: Vec<f64> = (0..n).map(|_| rng.gen_range(-1.0..1.0)).collect();
+        let qdd: Vec<f64> = (0..n).map(|_| rng.gen_range(-1.0..1.0)).collect();
+        let ta = forward_kinematics(a, &mut da, &q).unwrap();
+        worst = worst.max((ta - forward_kinematics(b, &mut db, &q).unwrap()).amax());
+        let ja = jacobian(a, &mut da, &q, Frame::Base).unwrap();
+        worst = worst.max((ja - jacobian(b, &mut db, &q, Frame::Base).unwrap()).amax());
+        let (mut ua, mut ub) = (vec![0.0; n], vec![0.0; n]);
+        inverse_dynamics(a, &mut da, &q, &qd, &qdd, false, &mut ua).unwrap();
+        inverse_dynamics(b, &mut db, &q, &qd, &qdd, false, &mut ub).unwrap();
+        let (mut ma, mut mb) = (vec![0.0; n * n], vec![0.0; n * n]);
+        mass_matrix(a, &mut da, &q, &mut ma).unwrap();
+        mass_matrix(b, &mut db, &q, &mut mb).unwrap();
+        for (x, y) in ua.iter().zip(&ub).chain(ma.iter().zip(&mb)) {
+            worst = worst.max((x - y).abs());
+        }
+    }
+    worst
+}
+
+#[test]
+fn written_urdf_reads_back_to_the_same_arm() {
+    // The mixed arm (every link form, base and tool) with its prismatic joints limited, as URDF
+    // needs; its revolute joints stay unlimited and become continuous.
+    let mixed = common::mixed_arm();
+    let links = mixed
+        .links()
+        .iter()
+        .map(|l| match l.kind {
+            JointKind::Prismatic => l.clone().with_limits(-0.5, 0.5),
+            JointKind::Revolute => l.clone(),
+        })
+        .collect();
+    let mixed = mixed.with_links(links).unwrap();
+    let ur5 = from_urdf(
+        &read("ur5_robot.urdf"),
+        "ur5",
+        Some("base_link"),
+        Some("tool0"),
+    )
+    .unwrap();
+    for arm in [puma560(), mixed, ur5] {
+        let text = to_urdf(&arm).unwrap();
+        let stem = arm.name.replace(|c: char| !c.is_alphanumeric(), "_");
+        let (base, tip) = (format!("{stem}_base"), format!("{stem}_tool"));
+        // The file itself, multiplied out without ricon's reader, gives the arm's tool pose.
+        let mut data = ArmData::new(&arm);
+        let mut rng = common::rng(9);
+        for _ in 0..10 {
+            let q: Vec<f64> = (0..arm.dof()).map(|_| rng.gen_range(-0.9..0.9)).collect();
+            let t = forward_kinematics(&arm, &mut data, &q).unwrap();
+            let naive = naive_fk(&text, &base, &tip, &q);
+            assert!((t - naive).amax() < 1e-12, "{}", arm.name);
+        }
+        let back = from_urdf(&text, "written", None, None).unwrap();
+        assert_eq!(back.dof(), arm.dof());
+        let worst = largest_difference(&arm, &back, 2);
+        assert!(worst < 1e-12, "{}: {worst:e}", arm.name);
+        for (a, b) in arm.links().iter().zip(back.links()) {
+            assert_eq!(a.limits, b.limits, "{}", arm.name);
+        }
+    }
+}
+
+#[test]
+fn arms_urdf_cannot_hold_are_refused() {
+    let puma = puma560();
+    let links = puma
+        .links()
+        .iter()
+        .map(|l| l.clone().with_limits(-1.0, f64::INFINITY))
+        .collect();
+    let half_limited = puma.with_links(links).unwrap();
+    let e = to_urdf(&half_limited).unwrap_err().to_string();
+    assert!(e.contains("link 1") && e.contains("limits"), "{e}");
 }

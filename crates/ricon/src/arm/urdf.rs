@@ -4,6 +4,12 @@
 //! moving joint into its placement, after the last into the tool transform (the base link's own
 //! inertial stays with the ground); the inertials of fixed-attached links are merged into
 //! the moving link they ride on (parallel-axis theorem). Meshes are never read.
+//!
+//! [`to_urdf`] writes any arm back: URDF link i is ricon's frame i before its fixed part S
+//! (ⁱ⁻¹Tᵢ = P·J(q + offset)·S), so each joint turns about its own z, its origin carries the
+//! previous S, P and the joint offset, and S of the last link goes into a fixed tool joint.
+//! What URDF has no place for is not written: the actuator model, gravity and named
+//! configurations (the TOML link table keeps them).
 
 use std::collections::HashMap;
 
@@ -11,7 +17,7 @@ use nalgebra::{Matrix3, Matrix4, Vector3};
 
 use super::model::{ArmModel, Inertial, JointKind, Link};
 use crate::error::{Error, Result};
-use crate::spatial::{homogeneous, rpy};
+use crate::spatial::{homogeneous, rpy, to_rpy, Pose};
 
 fn model_error(source: &str, detail: String) -> Error {
     Error::Model {
@@ -189,4 +195,178 @@ fn build(
     let mut model = ArmModel::new(name, arm)?;
     model.set_tool(&pending)?;
     Ok(model)
+}
+
+/// Round-off of products with cos(π/2) and the like written as the zero it stands for (below
+/// any length, angle or inertia an arm has), so the file stays readable.
+fn clean(x: f64) -> f64 {
+    if x.abs() < 1e-15 {
+        0.0
+    } else {
+        x
+    }
+}
+
+fn vec3(v: [f64; 3]) -> urdf_rs::Vec3 {
+    urdf_rs::Vec3(v.map(clean))
+}
+
+fn urdf_pose(t: &Pose) -> urdf_rs::Pose {
+    let (roll, pitch, yaw) = to_rpy(t.rotation.matrix());
+    urdf_rs::Pose {
+        xyz: vec3(t.translation.vector.into()),
+        rpy: vec3([roll, pitch, yaw]),
+    }
+}
+
+/// `inertial` (in a frame F) expressed in the frame G with ᴳT_F = `s`.
+fn urdf_inertial(inertial: &Inertial, s: &Pose) -> urdf_rs::Inertial {
+    let r = s.rotation.matrix();
+    let i = r * inertial.inertia * r.transpose();
+    urdf_rs::Inertial {
+        origin: urdf_rs::Pose {
+            xyz: vec3((s * nalgebra::Point3::from(inertial.com)).coords.into()),
+            rpy: vec3([0.0; 3]),
+        },
+        mass: urdf_rs::Mass {
+            value: inertial.mass,
+        },
+        inertia: urdf_rs::Inertia {
+            ixx: clean(i[(0, 0)]),
+            ixy: clean(i[(0, 1)]),
+            ixz: clean(i[(0, 2)]),
+            iyy: clean(i[(1, 1)]),
+            iyz: clean(i[(1, 2)]),
+            izz: clean(i[(2, 2)]),
+        },
+    }
+}
+
+fn urdf_link(name: String, inertial: urdf_rs::Inertial) -> urdf_rs::Link {
+    urdf_rs::Link {
+        name,
+        inertial,
+        visual: Vec::new(),
+        collision: Vec::new(),
+    }
+}
+
+/// The URDF joint type and limits of `link` (number `index`): revolute with both limits finite,
+/// continuous with neither, prismatic with both; URDF has nothing else.
+fn urdf_joint_type(link: &Link, index: usize) -> Result<(urdf_rs::JointType, urdf_rs::JointLimit)> {
+    let (lower, upper) = link.limits;
+    let limit = urdf_rs::JointLimit {
+        lower,
+        upper,
+        ..Default::default()
+    };
+    match (link.kind, lower.is_finite(), upper.is_finite()) {
+        (JointKind::Revolute, true, true) => Ok((urdf_rs::JointType::Revolute, limit)),
+        (JointKind::Revolute, false, false) => {
+            Ok((urdf_rs::JointType::Continuous, Default::default()))
+        }
+        (JointKind::Prismatic, true, true) => Ok((urdf_rs::JointType::Prismatic, limit)),
+        _ => Err(Error::Model {
+            detail: format!(
+                "link {index}: limits ({lower}, {upper}) cannot be written to URDF, which needs \
+                 both finite (or, for a revolute joint, neither: continuous)"
+            ),
+        }),
+    }
+}
+
+/// `model` as the text of a URDF file: links `<name>_base`, `link<i>` and `<name>_tool` (the
+/// arm's name with every character but letters and digits as `_`), joints named after the links'
+/// names when those are unique, else `joint<i>`.
+pub fn to_urdf(model: &ArmModel) -> Result<String> {
+    let n = model.dof();
+    let names: Vec<String> = model
+        .links()
+        .iter()
+        .enumerate()
+        .map(|(i, l)| match l.name.as_str() {
+            "" => format!("joint{}", i + 1),
+            name => name.to_owned(),
+        })
+        .collect();
+    let unique = names.iter().collect::<std::collections::HashSet<_>>().len() == n;
+    let joint_name = |i: usize| match unique {
+        true => names[i].clone(),
+        false => format!("joint{}", i + 1),
+    };
+    let stem: String = model
+        .name
+        .chars()
+        .map(|c| if c.is_alphanumeric() { c } else { '_' })
+        .collect();
+    let link_names: Vec<String> = std::iter::once(format!("{stem}_base"))
+        .chain((1..=n).map(|i| format!("link{i}")))
+        .chain(std::iter::once(format!("{stem}_tool")))
+        .collect();
+    let mut links = vec![urdf_link(link_names[0].clone(), Default::default())];
+    let mut joints = Vec::with_capacity(n + 1);
+    let mut previous = *model.base_pose();
+    for (i, (link, c)) in model.links().iter().zip(model.compiled()).enumerate() {
+        let (joint_type, limit) = urdf_joint_type(link, i + 1)?;
+        let pre = c.pre.unwrap_or_else(Pose::identity);
+        let offset = match link.kind {
+            JointKind::Revolute => Pose::from_parts(
+                Default::default(),
+                nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), c.offset),
+            ),
+            JointKind::Prismatic => Pose::translation(0.0, 0.0, c.offset),
+        };
+        joints.push(urdf_rs::Joint {
+            name: joint_name(i),
+            joint_type,
+            origin: urdf_pose(&(previous * pre * offset)),
+            parent: urdf_rs::LinkName {
+                link: link_names[i].clone(),
+            },
+            child: urdf_rs::LinkName {
+                link: link_names[i + 1].clone(),
+            },
+            axis: urdf_rs::Axis {
+                xyz: vec3([0.0, 0.0, 1.0]),
+            },
+            limit,
+            calibration: None,
+            dynamics: None,
+            mimic: None,
+            safety_controller: None,
+        });
+        links.push(urdf_link(
+            link_names[i + 1].clone(),
+            urdf_inertial(&link.inertial, &c.post),
+        ));
+        previous = c.post;
+    }
+    links.push(urdf_link(link_names[n + 1].clone(), Default::default()));
+    joints.push(urdf_rs::Joint {
+        name: format!("{stem}_tool_joint"),
+        joint_type: urdf_rs::JointType::Fixed,
+        origin: urdf_pose(&(previous * model.tool_pose())),
+        parent: urdf_rs::LinkName {
+            link: link_names[n].clone(),
+        },
+        child: urdf_rs::LinkName {
+            link: link_names[n + 1].clone(),
+        },
+        axis: Default::default(),
+        limit: Default::default(),
+        calibration: None,
+        dynamics: None,
+        mimic: None,
+        safety_controller: None,
+    });
+    let robot = urdf_rs::Robot {
+        name: model.name.clone(),
+        version: None,
+        links,
+        joints,
+        materials: Vec::new(),
+    };
+    urdf_rs::write_to_string(&robot).map_err(|e| Error::Model {
+        detail: format!("URDF writing failed: {e}"),
+    })
 }
