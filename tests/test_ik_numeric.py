@@ -1,6 +1,8 @@
 """Numeric IK from Python: agrees with the closed form from nearby seeds, solves batches in
 parallel and along a path with warm starts, honours the mask, and refuses bad input."""
 
+import pathlib
+
 import numpy as np
 import pytest
 
@@ -73,3 +75,32 @@ def test_tables():
         ricon.SinCosTable(1)
     with pytest.raises(NonFiniteError):
         seeds.seed(np.full((4, 4), np.nan))
+
+
+def test_posture_picks_among_a_redundant_arms_solutions():
+    panda = ricon.models.from_urdf(
+        pathlib.Path(__file__).parents[1] / "data" / "urdf" / "panda.urdf", tip="panda_hand"
+    )
+    lo, hi = np.array(panda.limits).T
+    centre, span = (lo + hi) / 2, hi - lo
+    rng = np.random.default_rng(4)
+    q = lo + span * rng.uniform(0.1, 0.9, (20, 7))
+    t = panda.forward_kinematics(q)
+    plain = panda.inverse_kinematics_numeric(t, q)
+    central = panda.inverse_kinematics_numeric(t, q, posture="limits")
+    assert central.success.all() and (central.position_error < 1e-10).all()
+
+    def cost(x):
+        return (((x - centre) / span) ** 2).sum(axis=1)
+
+    assert (cost(central.q) <= cost(plain.q) + 1e-12).all()
+    assert cost(central.q).mean() < 0.9 * cost(plain.q).mean()
+    rest = np.zeros(7)
+    near = panda.inverse_kinematics_numeric(t[0], q[0], posture=rest, posture_weights=np.ones(7))
+    assert near.success and np.linalg.norm(near.q) <= np.linalg.norm(q[0])
+    with pytest.raises(ricon.exceptions.ArgumentError, match="posture"):
+        panda.inverse_kinematics_numeric(t[0], posture="centre")
+    with pytest.raises(ricon.exceptions.ShapeError, match="posture"):
+        panda.inverse_kinematics_numeric(t[0], posture=np.zeros(6))
+    with pytest.raises(ricon.exceptions.ArgumentError, match="posture_weights"):
+        panda.inverse_kinematics_numeric(t[0], posture_weights=np.ones(7))

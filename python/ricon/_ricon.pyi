@@ -156,6 +156,7 @@ class ArmModel:
         residuals: bool = True,
     ) -> Any: ...
     def to_link_table(self, path: str | os.PathLike[str] | None = None) -> str: ...
+    def to_urdf(self, path: str | os.PathLike[str] | None = None) -> str: ...
     def inverse_kinematics_numeric(
         self,
         t: ArrayLike,
@@ -171,6 +172,8 @@ class ArmModel:
         damping: str = "sugihara",
         damping_value: float | None = None,
         warm_start: bool = False,
+        posture: str | ArrayLike | None = None,
+        posture_weights: ArrayLike | None = None,
     ) -> NumericIKSolution: ...
 
 @final

@@ -3,10 +3,10 @@
 use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
 use ricon::arm::ik::numeric::{batch_width, solve_batch};
-use ricon::arm::ik::{Damping, NumericOptions};
+use ricon::arm::ik::{Damping, NumericOptions, Posture};
 
 use crate::arm::PyArmModel;
-use crate::convert::{input, vec_array};
+use crate::convert::{input, vec_array, vector};
 use crate::errors::{raise, IntoPy};
 
 /// A numeric IK solution: q, success, position_error (m), rotation_error (rad), iterations (over
@@ -57,6 +57,39 @@ fn damping(kind: &str, value: Option<f64>) -> PyResult<Damping> {
     })
 }
 
+impl PyArmModel {
+    /// The null-space goal: None, "limits" or a rest posture, with optional weights.
+    fn posture(
+        &self,
+        goal: Option<&Bound<'_, PyAny>>,
+        weights: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Option<Posture>> {
+        let Some(goal) = goal else {
+            return match weights {
+                None => Ok(None),
+                Some(_) => Err(raise(
+                    "ArgumentError",
+                    "posture_weights: given without a posture".into(),
+                )),
+            };
+        };
+        let mut posture = match goal.extract::<String>() {
+            Ok(name) if name == "limits" => Posture::limits_centre(&self.model),
+            Ok(other) => {
+                return Err(raise(
+                    "ArgumentError",
+                    format!("posture: expected \"limits\" or a rest posture (n,), got {other:?}"),
+                ))
+            }
+            Err(_) => Posture::rest(&vector(goal, "posture")?),
+        };
+        if let Some(w) = weights {
+            posture.weights = vector(w, "posture_weights")?;
+        }
+        Ok(Some(posture))
+    }
+}
+
 #[pymethods]
 impl PyArmModel {
     /// Numeric IK by damped least squares with Levenberg–Marquardt acceptance, for any arm: T
@@ -64,8 +97,10 @@ impl PyArmModel {
     /// solution, with `warm_start`), from q0 (n,) or (N, n) (zeros when None). Tolerances on the
     /// position (m) and rotation (rad) error; `mask` six booleans for [x, y, z, rx, ry, rz];
     /// `restarts` extra seeded random starts when a start fails; `damping` "sugihara" (λ = E +
-    /// value), "chan" (λ = value·E) or "wampler" (λ = value).
-    #[pyo3(signature = (t, q0=None, *, position_tolerance=1e-10, rotation_tolerance=1e-10, max_iterations=100, restarts=0, seed=0, mask=None, respect_limits=true, damping="sugihara", damping_value=None, warm_start=false))]
+    /// value), "chan" (λ = value·E) or "wampler" (λ = value). For redundant arms, `posture`
+    /// picks among the task's solutions: "limits" (the centre of the joint ranges) or a rest
+    /// posture (n,), optionally weighted per joint by `posture_weights` (n,).
+    #[pyo3(signature = (t, q0=None, *, position_tolerance=1e-10, rotation_tolerance=1e-10, max_iterations=100, restarts=0, seed=0, mask=None, respect_limits=true, damping="sugihara", damping_value=None, warm_start=false, posture=None, posture_weights=None))]
     #[allow(clippy::too_many_arguments)]
     fn inverse_kinematics_numeric(
         &self,
@@ -82,6 +117,8 @@ impl PyArmModel {
         damping: &str,
         damping_value: Option<f64>,
         warm_start: bool,
+        posture: Option<&Bound<'_, PyAny>>,
+        posture_weights: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyNumericSolution> {
         let n = self.model.dof();
         let options = NumericOptions {
@@ -93,6 +130,7 @@ impl PyArmModel {
             mask: mask.unwrap_or([true; 6]),
             respect_limits,
             damping: self::damping(damping, damping_value)?,
+            posture: self.posture(posture, posture_weights)?,
         };
         let targets = input(t, "T")?;
         let batch = match targets.shape() {

@@ -158,7 +158,7 @@ fn poses_identify_more_parameters_and_cut_held_out_pose_error() {
     let poses = Measure::Poses { length: 1.0 };
     let cal = identify(&nominal, &train, poses, &measured).unwrap();
     let with_positions = observability(&nominal, &train, Measure::Positions).unwrap();
-    // Orientation sees θ₆'s offset and α₆, which no tool-frame origin on the wrist axis can.
+    // Orientation sees the wrist's parameters, which cannot move a tool point at the wrist centre.
     assert!(
         cal.rank > with_positions.rank,
         "{} vs {}",

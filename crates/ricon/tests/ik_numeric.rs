@@ -1,6 +1,8 @@
 //! Numeric IK: agrees with the closed-form PUMA branch nearest to its seed, meets 1e-10 from
 //! random starts with restarts, reports failure on unreachable poses, honours the task mask and
-//! works on a redundant arm; bad input is refused.
+//! works on a redundant arm; a posture objective reaches the optimum of the self-motion found by
+//! brute force on a planar 3R arm, is stationary in the null space of a 7-joint arm, and keeps
+//! away from the limits; bad input is refused.
 
 mod common;
 
@@ -10,9 +12,9 @@ use nalgebra::Matrix4;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use ricon::arm::ik::numeric::solve;
-use ricon::arm::ik::{IkOptions, NumericOptions, Puma560Ik};
+use ricon::arm::ik::{IkOptions, NumericOptions, Posture, Puma560Ik};
 use ricon::arm::models::puma560;
-use ricon::arm::{forward_kinematics, ArmData, ArmModel};
+use ricon::arm::{forward_kinematics, jacobian, ArmData, ArmModel, Frame, JointKind, Link};
 use ricon::Error;
 
 fn wrapped(a: f64) -> f64 {
@@ -196,4 +198,108 @@ fn the_batch_equals_single_solves_and_warm_starts_save_iterations() {
     let iterations = |rows: &[f64]| rows.chunks(w).map(|r| r[9]).sum::<f64>();
     assert!(warm.chunks(w).all(|r| r[6] == 1.0));
     assert!(iterations(&warm) < 0.5 * iterations(&cold));
+}
+
+fn posture_cost(p: &Posture, q: &[f64]) -> f64 {
+    (0..q.len())
+        .map(|i| 0.5 * p.weights[i] * (q[i] - p.goal[i]).powi(2))
+        .sum()
+}
+
+/// A planar 3R arm with a position-only task has a one-parameter self-motion: for q₁ = φ the
+/// last two links reach the rest by the two-link formula. The posture objective along it,
+/// h(φ), must have a local minimum at the solver's q₁.
+#[test]
+fn a_posture_reaches_the_brute_force_optimum_of_a_planar_self_motion() {
+    let (l1, l2, l3) = (0.5, 0.4, 0.3);
+    let links = [l1, l2, l3]
+        .map(|a| Link::standard_dh(JointKind::Revolute, a, 0.0, 0.0, 0.0))
+        .to_vec();
+    let arm = ArmModel::new("planar 3R", links).unwrap();
+    let mut data = ArmData::new(&arm);
+    let target = forward_kinematics(&arm, &mut data, &[1.0, -0.4, 1.2]).unwrap();
+    let (px, py) = (target[(0, 3)], target[(1, 3)]);
+    let rest = Posture::rest(&[0.3, 0.8, -0.5]);
+    let options = NumericOptions {
+        mask: [true, true, false, false, false, false],
+        posture: Some(rest.clone()),
+        max_iterations: 200,
+        ..NumericOptions::default()
+    };
+    let s = solve(&arm, &mut data, &target, &[0.0, 0.5, 0.5], &options).unwrap();
+    assert!(s.success && s.position_error < 1e-10, "{s:?}");
+    let plain = NumericOptions {
+        posture: None,
+        ..options.clone()
+    };
+    let p = solve(&arm, &mut data, &target, &[0.0, 0.5, 0.5], &plain).unwrap();
+    assert!(posture_cost(&rest, &s.q) < posture_cost(&rest, &p.q));
+    // The self-motion through the solution's elbow branch, angles taken nearest the solution's.
+    let near = |a: f64, b: f64| b + wrapped(a - b);
+    let h = |phi: f64| {
+        let (rx, ry) = (px - l1 * phi.cos(), py - l1 * phi.sin());
+        let c3 = (rx * rx + ry * ry - l2 * l2 - l3 * l3) / (2.0 * l2 * l3);
+        let q3 = c3.clamp(-1.0, 1.0).acos() * s.q[2].signum();
+        let q2 = ry.atan2(rx) - phi - (l3 * q3.sin()).atan2(l2 + l3 * q3.cos());
+        posture_cost(&rest, &[phi, near(q2, s.q[1]), near(q3, s.q[2])])
+    };
+    let phi = s.q[0];
+    assert!((h(phi) - posture_cost(&rest, &s.q)).abs() < 1e-9);
+    let slope = (h(phi + 1e-5) - h(phi - 1e-5)) / 2e-5;
+    assert!(slope.abs() < 1e-6, "h'(φ*) = {slope:e}");
+    assert!(h(phi + 0.05) > h(phi) && h(phi - 0.05) > h(phi));
+}
+
+#[test]
+fn a_posture_is_stationary_in_the_null_space_and_limits_keep_the_arm_central() {
+    let arm = common::mixed_arm();
+    let mut data = ArmData::new(&arm);
+    let mut rng = common::rng(8);
+    let rest = Posture::rest(&[0.2, -0.3, 0.1, 0.4, 0.0, 0.1, -0.2]);
+    for _ in 0..10 {
+        let q = common::random_q(&mut rng, 7);
+        let target = forward_kinematics(&arm, &mut data, &q).unwrap();
+        let options = NumericOptions {
+            posture: Some(rest.clone()),
+            max_iterations: 300,
+            respect_limits: false,
+            ..NumericOptions::default()
+        };
+        let s = solve(&arm, &mut data, &target, &q, &options).unwrap();
+        assert!(s.success, "{s:?}");
+        // The self-motion direction is the right singular vector of J (padded square with a
+        // zero row) for the zero singular value: the cost gradient has no component along it.
+        let j = jacobian(&arm, &mut data, &s.q, Frame::Base)
+            .unwrap()
+            .clone();
+        let mut square = nalgebra::DMatrix::zeros(7, 7);
+        square.rows_mut(0, 6).copy_from(&j);
+        let svd = square.svd(false, true);
+        let (i, _) = svd.singular_values.argmin();
+        let v = svd.v_t.unwrap().row(i).transpose();
+        let gradient: f64 = (0..7).map(|k| v[k] * (s.q[k] - rest.goal[k])).sum();
+        assert!(gradient.abs() < 1e-8, "{gradient:e} {s:?}");
+        assert!(posture_cost(&rest, &s.q) <= posture_cost(&rest, &q) + 1e-12);
+    }
+    // Centre of the limits: on an arm with limits, the solution is more central than the start.
+    let links = arm
+        .links()
+        .iter()
+        .map(|l| l.clone().with_limits(-2.5, 2.5))
+        .collect();
+    let limited = arm.with_links(links).unwrap();
+    let centre = Posture::limits_centre(&limited);
+    assert!(centre.goal.iter().all(|g| *g == 0.0));
+    for _ in 0..10 {
+        let q: Vec<f64> = (0..7).map(|_| rng.gen_range(-2.3..2.3)).collect();
+        let target = forward_kinematics(&limited, &mut data, &q).unwrap();
+        let options = NumericOptions {
+            posture: Some(centre.clone()),
+            max_iterations: 300,
+            ..NumericOptions::default()
+        };
+        let s = solve(&limited, &mut data, &target, &q, &options).unwrap();
+        assert!(s.success);
+        assert!(posture_cost(&centre, &s.q) <= posture_cost(&centre, &q) + 1e-12);
+    }
 }

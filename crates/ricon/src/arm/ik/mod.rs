@@ -4,6 +4,6 @@ pub mod numeric;
 pub mod puma560;
 pub mod table;
 
-pub use numeric::{Damping, NumericOptions, NumericSolution};
+pub use numeric::{Damping, NumericOptions, NumericSolution, Posture};
 pub use puma560::{pose_error, Config, Failure, IkOptions, IkResults, IkSolution, Puma560Ik};
 pub use table::{SeedTable, SinCosTable};

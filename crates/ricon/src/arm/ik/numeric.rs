@@ -12,6 +12,12 @@
 //! A step that does not lower E is refused and λ multiplied by 10 until one does. Joint
 //! limits are respected by clamping each step. When a solve fails, up to `restarts` more start
 //! from seeded random configurations within the limits (±π for unlimited revolute joints).
+//!
+//! For redundant arms (more joints than task directions) a [`Posture`] picks one solution of the
+//! self-motion: once the task is met, Newton steps in the null space of the Jacobian (sequential
+//! quadratic programming on the reduced Hessian, curvature of the self-motion included) move
+//! towards a goal posture (a rest posture, or the centre of the joint limits as in Liégeois
+//! 1977) without moving the task to first order; the task is re-met after each.
 
 use nalgebra::{DMatrix, DVector, Matrix4, Vector3};
 use rand::{Rng, SeedableRng};
@@ -48,6 +54,124 @@ pub struct NumericOptions {
     /// Clamp every step into the joint limits.
     pub respect_limits: bool,
     pub damping: Damping,
+    /// A secondary objective in the null space of the task (redundant arms).
+    pub posture: Option<Posture>,
+}
+
+/// A goal posture for the self-motion: minimise ½Σ wᵢ(qᵢ − goalᵢ)² among the task's solutions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Posture {
+    pub goal: Vec<f64>,
+    pub weights: Vec<f64>,
+}
+
+impl Posture {
+    /// Stay close to `rest`, every joint weighted alike.
+    pub fn rest(rest: &[f64]) -> Self {
+        Posture {
+            goal: rest.to_vec(),
+            weights: vec![1.0; rest.len()],
+        }
+    }
+
+    /// Keep away from the joint limits (Liégeois 1977): the centre of each range, weighted by
+    /// 1/range²; unlimited joints are free.
+    pub fn limits_centre(model: &ArmModel) -> Self {
+        let (goal, weights) = model
+            .links()
+            .iter()
+            .map(|l| {
+                let (lo, hi) = l.limits;
+                if lo.is_finite() && hi.is_finite() && hi > lo {
+                    (0.5 * (lo + hi), 1.0 / ((hi - lo) * (hi - lo)))
+                } else {
+                    (0.0, 0.0)
+                }
+            })
+            .unzip();
+        Posture { goal, weights }
+    }
+
+    fn check(&self, n: usize) -> Result<()> {
+        check_vector("posture goal", &self.goal, n)?;
+        check_vector("posture weights", &self.weights, n)?;
+        if self.weights.iter().any(|w| *w < 0.0) {
+            return Err(invalid(
+                "posture weights",
+                "weights ≥ 0",
+                format!("{:?}", self.weights),
+            ));
+        }
+        Ok(())
+    }
+
+    /// A Newton step for the objective along the self-motion at `q`, where the task is met:
+    /// with Z a basis of the null space of the masked Jacobian J and λ = J⁺ᵀ·W(q − goal) the
+    /// task's multipliers, Δq = −Z·H⁻¹·ZᵀW(q − goal) for the reduced Hessian
+    /// H = Zᵀ(W − ∂(Jᵀλ)/∂q)Z (the last term, the self-motion's curvature, by central
+    /// differences along Z). Falls back to H = ZᵀWZ where that is not positive definite, and
+    /// caps the step at 0.5 (rad or m) so the task can be re-met after it.
+    fn step(
+        &self,
+        model: &ArmModel,
+        data: &mut ArmData,
+        q: &[f64],
+        mask: &[bool; 6],
+    ) -> Result<DVector<f64>> {
+        let n = q.len();
+        let jm = masked_jacobian(model, data, q, mask)?;
+        // Padded to at least n rows so the SVD returns all n right singular vectors.
+        let mut padded = DMatrix::zeros(6.max(n), n);
+        padded.rows_mut(0, 6).copy_from(&jm);
+        let svd = padded.svd(true, true);
+        let (u, v_t) = (svd.u.expect("SVD with U"), svd.v_t.expect("SVD with Vᵀ"));
+        let cutoff = 1e-9 * svd.singular_values.max().max(f64::MIN_POSITIVE);
+        let (task, free): (Vec<usize>, Vec<usize>) =
+            (0..n).partition(|&i| svd.singular_values[i] > cutoff);
+        if free.is_empty() {
+            return Ok(DVector::zeros(n));
+        }
+        let w = DMatrix::from_diagonal(&DVector::from_column_slice(&self.weights));
+        let grad = &w * DVector::from_iterator(n, (0..n).map(|i| q[i] - self.goal[i]));
+        let z = v_t.select_rows(&free).transpose();
+        // λ = U Σ⁻¹ Vᵀ ∇ over the task directions (the first six rows of U are J's).
+        let mut lambda = DVector::<f64>::zeros(6);
+        for &i in &task {
+            let c = v_t.row(i).dot(&grad.transpose()) / svd.singular_values[i];
+            lambda += u.fixed_view::<6, 1>(0, i) * c;
+        }
+        let h = 1e-6;
+        let mut curvature = DMatrix::zeros(n, free.len());
+        let mut shifted = q.to_vec();
+        for (c, zc) in z.column_iter().enumerate() {
+            let mut side = |sign: f64| -> Result<DVector<f64>> {
+                for i in 0..n {
+                    shifted[i] = q[i] + sign * h * zc[i];
+                }
+                Ok(masked_jacobian(model, data, &shifted, mask)?.tr_mul(&lambda))
+            };
+            let d = (side(1.0)? - side(-1.0)?) / (2.0 * h);
+            curvature.set_column(c, &d);
+        }
+        let base = z.tr_mul(&w) * &z;
+        let bent = z.tr_mul(&curvature);
+        let reduced = &base - (&bent + bent.transpose()) * 0.5;
+        let g = z.tr_mul(&grad);
+        let s = match reduced.cholesky() {
+            Some(c) => c.solve(&g),
+            None => {
+                let scale = 1e-12 * base.trace().max(f64::MIN_POSITIVE);
+                let regular = base + DMatrix::identity(free.len(), free.len()) * scale;
+                regular.cholesky().map_or(g.clone(), |c| c.solve(&g))
+            }
+        };
+        let mut dq = -(z * s);
+        let norm = dq.norm();
+        if norm > 0.5 {
+            dq *= 0.5 / norm;
+        }
+        Ok(dq)
+    }
 }
 
 impl Default for NumericOptions {
@@ -61,6 +185,7 @@ impl Default for NumericOptions {
             mask: [true; 6],
             respect_limits: true,
             damping: Damping::Sugihara { bias: 1e-9 },
+            posture: None,
         }
     }
 }
@@ -150,6 +275,9 @@ pub fn solve(
     check_vector("q0", q0, n)?;
     check_transform("target", target, ROTATION_TOLERANCE)?;
     options.check()?;
+    if let Some(p) = &options.posture {
+        p.check(n)?;
+    }
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
     let mut best: Option<NumericSolution> = None;
     let mut iterations = 0;
@@ -200,6 +328,23 @@ pub(crate) fn random_q(model: &ArmModel, rng: &mut ChaCha8Rng) -> Vec<f64> {
         .collect()
 }
 
+/// The base-frame Jacobian with the rows the mask frees set to zero.
+fn masked_jacobian(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &[f64],
+    mask: &[bool; 6],
+) -> Result<DMatrix<f64>> {
+    let j = jacobian(model, data, q, Frame::Base)?;
+    let mut jm = DMatrix::from_column_slice(6, q.len(), j.as_slice());
+    for (r, &on) in mask.iter().enumerate() {
+        if !on {
+            jm.row_mut(r).fill(0.0);
+        }
+    }
+    Ok(jm)
+}
+
 /// One damped least-squares descent from `q`.
 fn descend(
     model: &ArmModel,
@@ -224,15 +369,29 @@ fn descend(
     let mut trial = vec![0.0; n];
     let mut boost = 1.0;
     let mut it = 0;
-    while it < o.max_iterations && !(pos <= o.position_tolerance && rot <= o.rotation_tolerance) {
-        it += 1;
-        let j = jacobian(model, data, &q, Frame::Base)?;
-        let mut jm = DMatrix::from_column_slice(6, n, j.as_slice());
-        for (r, &on) in o.mask.iter().enumerate() {
-            if !on {
-                jm.row_mut(r).fill(0.0);
+    let met = |pos: f64, rot: f64| pos <= o.position_tolerance && rot <= o.rotation_tolerance;
+    // The last configuration that met the task, should a posture step leave it unmet at the end.
+    let mut last_met: Option<(Vec<f64>, f64, f64)> = None;
+    while it < o.max_iterations {
+        if met(pos, rot) {
+            let Some(posture) = &o.posture else { break };
+            it += 1;
+            let dq = posture.step(model, data, &q, &o.mask)?;
+            if dq.norm() < 1e-10 {
+                break;
             }
+            last_met = Some((q.clone(), pos, rot));
+            for i in 0..n {
+                q[i] += dq[i];
+            }
+            clamp(&mut q);
+            (pos, rot) = pose_error(model, data, &q, target, &o.mask, &mut e)?;
+            energy = 0.5 * e.norm_squared();
+            boost = 1.0;
+            continue;
         }
+        it += 1;
+        let jm = masked_jacobian(model, data, &q, &o.mask)?;
         let lambda = boost
             * match o.damping {
                 Damping::Sugihara { bias } => energy + bias,
@@ -265,6 +424,9 @@ fn descend(
                 break;
             }
         }
+    }
+    if let (false, Some(previous)) = (met(pos, rot), last_met) {
+        (q, pos, rot) = previous;
     }
     let success = pos <= o.position_tolerance && rot <= o.rotation_tolerance;
     let reason = (!success).then(|| {
