@@ -104,3 +104,15 @@ def test_posture_picks_among_a_redundant_arms_solutions():
         panda.inverse_kinematics_numeric(t[0], posture=np.zeros(6))
     with pytest.raises(ricon.exceptions.ArgumentError, match="posture_weights"):
         panda.inverse_kinematics_numeric(t[0], posture_weights=np.ones(7))
+
+
+def test_seed_table_looks_up_a_batch_as_single_poses():
+    puma = ricon.models.puma560()
+    table = ricon.SeedTable(puma, samples=2000)
+    t = puma.forward_kinematics(np.random.default_rng(5).uniform(-1, 1, (30, 6)))
+    seeds = table.seed(t)
+    assert seeds.shape == (30, 6)
+    for k in range(30):
+        np.testing.assert_array_equal(seeds[k], table.seed(t[k]))
+    with pytest.raises(ShapeError):
+        table.seed(np.zeros((3, 4)))

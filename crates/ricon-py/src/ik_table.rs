@@ -1,11 +1,12 @@
 //! Table look-up for IK: `ricon.SinCosTable` and `ricon.SeedTable`.
 
-use numpy::PyArray1;
+use nalgebra::Matrix4;
+use numpy::{PyArray1, PyArrayDyn};
 use pyo3::prelude::*;
 use ricon::arm::ik::{SeedTable, SinCosTable};
 
 use crate::arm::PyArmModel;
-use crate::convert::{matrix4, vector};
+use crate::convert::{map_items, vector};
 use crate::errors::IntoPy;
 
 /// sin and cos by linear interpolation in a table of `n` intervals per period; every value within
@@ -95,12 +96,26 @@ impl PySeedTable {
         self.inner.filled()
     }
 
+    /// The seed for T (4, 4), or seeds (N, n) for a stack (N, 4, 4), looked up in parallel.
     fn seed<'py>(
         &self,
         py: Python<'py>,
         t: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let t = matrix4(t, "T")?;
-        Ok(PyArray1::from_slice(py, self.inner.seed(&t).py_err()?))
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let table = &self.inner;
+        map_items(
+            py,
+            t,
+            "T",
+            &[4, 4],
+            &[table.dof()],
+            None,
+            None,
+            || (),
+            |_, t, q| {
+                q.copy_from_slice(table.seed(&Matrix4::from_row_slice(t))?);
+                Ok(())
+            },
+        )
     }
 }

@@ -135,6 +135,11 @@ impl SeedTable {
         (c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0]
     }
 
+    /// Joints per configuration.
+    pub fn dof(&self) -> usize {
+        self.dof
+    }
+
     /// Occupied cells.
     pub fn filled(&self) -> usize {
         self.cells.iter().filter(|c| **c != usize::MAX).count()
