@@ -75,3 +75,12 @@ def test_urdf_written_back_reads_to_the_same_arm(tmp_path):
     )
     with pytest.raises(ModelError, match="cannot write"):
         puma.to_urdf(tmp_path / "missing" / "x.urdf")
+
+
+def test_bad_files_say_where(tmp_path):
+    bad = tmp_path / "where.urdf"
+    bad.write_text('<robot name="r">\n  <link name="a">\n  <origin xyz="0 0"/>\n</robot>')
+    with pytest.raises(
+        ModelError, match=r"where.urdf: 3:3: <origin xyz=\"0 0\">: expected 3 numbers"
+    ):
+        ricon.models.from_urdf(bad)

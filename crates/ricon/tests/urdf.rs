@@ -140,6 +140,27 @@ fn malformed_files_and_chains_are_refused_with_the_reason() {
     let floating = r#"<robot name="f"><link name="a"/><link name="b"/>
         <joint name="j" type="floating"><parent link="a"/><child link="b"/></joint></robot>"#;
     assert!(model_detail(from_urdf(floating, "f", None, None)).contains("not supported"));
+    // Where: the XML reader's line and column, or the attribute that is not a number.
+    let unclosed = "<robot name=\"r\">\n  <link name=\"a\">\n</robot>";
+    let detail = model_detail(from_urdf(unclosed, "u.urdf", None, None));
+    assert!(detail.contains("u.urdf: 3:"), "{detail}");
+    let word = r#"<robot name="w"><link name="a"/><link name="b"/>
+        <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
+        <limit lower="x" upper="1" effort="1" velocity="1"/></joint></robot>"#;
+    let detail = model_detail(from_urdf(word, "w.urdf", None, None));
+    assert!(
+        detail.contains(r#"3:9: <limit lower="x">: expected 1 number"#),
+        "{detail}"
+    );
+    let short = word.replace(r#"lower="x""#, r#"lower="0""#).replace(
+        r#"<parent link="a"/>"#,
+        r#"<origin xyz="0 1"/><parent link="a"/>"#,
+    );
+    let detail = model_detail(from_urdf(&short, "s.urdf", None, None));
+    assert!(
+        detail.contains(r#"<origin xyz="0 1">: expected 3 numbers"#),
+        "{detail}"
+    );
 }
 
 /// FK, base Jacobian, RNEA and M of two arms on seeded random states, largest difference.

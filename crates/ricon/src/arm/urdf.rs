@@ -62,6 +62,69 @@ fn merge(a: &Inertial, b: &Inertial, pose: &Matrix4<f64>) -> Inertial {
     Inertial { mass, com, inertia }
 }
 
+/// Attributes URDF defines as numbers, with how many each holds.
+const NUMERIC: [(&str, usize); 15] = [
+    ("xyz", 3),
+    ("rpy", 3),
+    ("lower", 1),
+    ("upper", 1),
+    ("effort", 1),
+    ("velocity", 1),
+    ("value", 1),
+    ("ixx", 1),
+    ("ixy", 1),
+    ("ixz", 1),
+    ("iyy", 1),
+    ("iyz", 1),
+    ("izz", 1),
+    ("damping", 1),
+    ("friction", 1),
+];
+
+/// Where a file the URDF parser refused goes wrong, as `line:column: what`: the XML reader's
+/// own error, or the first numeric attribute that is not the numbers it should be (the parser
+/// itself reports neither place nor attribute). None when neither is found.
+fn locate(urdf: &str) -> Option<String> {
+    use xml::common::Position;
+    use xml::reader::{EventReader, XmlEvent};
+    let mut reader = EventReader::from_str(urdf);
+    loop {
+        let event = reader.next();
+        // After an event the reader's position is where that event began.
+        let at = reader.position();
+        match event {
+            Err(e) => {
+                let p = e.position();
+                return Some(format!("{}:{}: {}", p.row + 1, p.column + 1, e.msg()));
+            }
+            Ok(XmlEvent::EndDocument) => return None,
+            Ok(XmlEvent::StartElement {
+                name, attributes, ..
+            }) => {
+                for a in &attributes {
+                    let Some((_, count)) = NUMERIC.iter().find(|(n, _)| *n == a.name.local_name)
+                    else {
+                        continue;
+                    };
+                    let parts: Vec<&str> = a.value.split_whitespace().collect();
+                    if parts.len() != *count || parts.iter().any(|v| v.parse::<f64>().is_err()) {
+                        return Some(format!(
+                            "{}:{}: <{} {}=\"{}\">: expected {count} number{}",
+                            at.row + 1,
+                            at.column + 1,
+                            name.local_name,
+                            a.name.local_name,
+                            a.value,
+                            if *count == 1 { "" } else { "s" }
+                        ));
+                    }
+                }
+            }
+            Ok(_) => {}
+        }
+    }
+}
+
 /// The arm of `urdf` (the text of a URDF file, named `source` in messages) from `base` to `tip`
 /// (link names; None: the root link, and the one leaf the chain from the base reaches).
 pub fn from_urdf(
@@ -70,7 +133,8 @@ pub fn from_urdf(
     base: Option<&str>,
     tip: Option<&str>,
 ) -> Result<ArmModel> {
-    let robot = urdf_rs::read_from_string(urdf).map_err(|e| model_error(source, e.to_string()))?;
+    let robot = urdf_rs::read_from_string(urdf)
+        .map_err(|e| model_error(source, locate(urdf).unwrap_or_else(|| e.to_string())))?;
     let links: HashMap<&str, &urdf_rs::Link> =
         robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     let by_child: HashMap<&str, &urdf_rs::Joint> = robot
