@@ -162,6 +162,11 @@ def entry_points():
         "seed_table": lambda a, b: ricon.SeedTable(ricon.models.puma560(), 50).seed(a),
         "sincos_table": lambda a, b: ricon.SinCosTable(64).sin(a),
         "calibration": lambda a, b: ricon.calibration.identify(ricon.models.puma560(), a, b),
+        "observability": lambda a, b: ricon.calibration.observability(puma, a, measure=b),
+        "select_poses": lambda a, b: ricon.calibration.select_poses(puma, a, b),
+        "posture": lambda a, b: puma.inverse_kinematics_numeric(
+            tf.trans(0.5, 0.1, 0.2), posture=a, posture_weights=b
+        ),
         "link_table": lambda a: ricon.models.from_link_table(a),
         "ik_numeric": lambda a, b: ricon.models.puma560().inverse_kinematics_numeric(a, b),
         "trailer_path": lambda a, b: mobile.control.ChainedPathFollower(TT, a, curvature=b),
@@ -239,6 +244,9 @@ def test_malformed_arguments_raise_typed_errors(name):
         "trailer_path",
         "ik_numeric",
         "calibration",
+        "observability",
+        "select_poses",
+        "posture",
         "seed_table",
         "sincos_table",
     }

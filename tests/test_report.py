@@ -24,6 +24,7 @@ def test_demo_writes_the_report(tmp_path):
     assert pngs == [
         "arms_calibration.png",
         "arms_ik.png",
+        "arms_posture.png",
         "arms_singular.png",
         "dynamics_gravity.png",
         "dynamics_mass_condition.png",

@@ -1,8 +1,10 @@
 """Any-arm chapter: numeric against closed-form IK on 10,000 random PUMA poses, numeric IK
-approaching the wrist singularity, and a calibration run with held-out poses."""
+approaching the wrist singularity, a posture objective on the redundant Panda, and a calibration
+run with held-out poses."""
 
 from __future__ import annotations
 
+import pathlib
 import time
 
 import numpy as np
@@ -11,7 +13,7 @@ from ricon import calibration, models
 from ricon.report import Chapter, Context, Section
 
 TITLE = "Any arm: numeric IK and calibration"
-STEPS = 3
+STEPS = 4
 
 
 def _poses(puma, rng, count):
@@ -97,6 +99,52 @@ def singular_section(ctx: Context) -> tuple[Section, list[str]]:
     return Section("Near singularities", text, ctx.save(fig, "arms_singular.png")), lines
 
 
+def posture_section(ctx: Context) -> tuple[Section, list[str]]:
+    import matplotlib.pyplot as plt
+
+    urdf = pathlib.Path(__file__).parents[3] / "data" / "urdf" / "panda.urdf"
+    panda = models.from_urdf(urdf, tip="panda_hand")
+    lo, hi = np.asarray(panda.limits).T
+    centre, span = (lo + hi) / 2, hi - lo
+    rng = np.random.default_rng(7)
+    q = lo + span * rng.uniform(0.05, 0.95, (300, 7))
+    poses = panda.forward_kinematics(q)
+    starts = lo + span * rng.uniform(0.05, 0.95, (300, 7))
+    plain = panda.inverse_kinematics_numeric(poses, starts, restarts=10)
+    central = panda.inverse_kinematics_numeric(poses, starts, restarts=10, posture="limits")
+    both = plain.success & central.success
+
+    def spread(x: np.ndarray) -> np.ndarray:
+        return np.sqrt(np.mean(((x - centre) / span) ** 2, axis=1))
+
+    before, after = spread(plain.q[both]), spread(central.q[both])
+    rose = int((after > before + 1e-9).sum())
+    fig, ax = plt.subplots(figsize=(7, 6))
+    ax.scatter(before, after, s=10)
+    top = max(before.max(), after.max())
+    ax.plot([0, top], [0, top], "k--", lw=1, label="no change")
+    ax.set_xlabel("RMS distance from the limits' centres, plain solve (fraction of range)")
+    ax.set_ylabel('with posture="limits"')
+    ax.legend()
+    ax.grid(True, alpha=0.3)
+    worst = central.position_error[both].max()
+    text = (
+        "<p>The Panda has seven joints for a six-dimensional task, so each pose is reached along a "
+        f"one-parameter self-motion. From the same random starts on {both.sum()} random poses, "
+        '<code>posture="limits"</code> moves along it, once the pose is met, to the configuration '
+        "nearest the centre of the joint ranges (Newton steps in the Jacobian's null space): the "
+        f"mean RMS distance falls from {before.mean():.3f} to {after.mean():.3f} of the range, "
+        f"{'never rising' if rose == 0 else f'rising for {rose}'}, and every pose stays met "
+        f"(worst error {worst:.1e} m; "
+        f"{np.median(central.iterations):.0f} iterations median against "
+        f"{np.median(plain.iterations):.0f}).</p>"
+    )
+    lines = [f"Panda posture: distance from limit centres {before.mean():.3f} → {after.mean():.3f}"]
+    return Section(
+        "Redundancy: a posture on the self-motion", text, ctx.save(fig, "arms_posture.png")
+    ), lines
+
+
 def _held_out_error(model, real, held: np.ndarray) -> np.ndarray:
     truth = real.forward_kinematics(held)[:, :3, 3]
     return np.linalg.norm(model.forward_kinematics(held)[:, :3, 3] - truth, axis=1)
@@ -168,5 +216,6 @@ def calibration_section(ctx: Context) -> tuple[Section, list[str]]:
 def build(ctx: Context) -> Chapter:
     ik, s0 = ik_section(ctx)
     singular, s1 = singular_section(ctx)
-    cal, s2 = calibration_section(ctx)
-    return Chapter(TITLE, [ik, singular, cal], [*s0, *s1, *s2])
+    posture, s2 = posture_section(ctx)
+    cal, s3 = calibration_section(ctx)
+    return Chapter(TITLE, [ik, singular, posture, cal], [*s0, *s1, *s2, *s3])
