@@ -17,7 +17,8 @@
 
 :func:`from_link_table` reads the TOML link table ``ArmModel.to_link_table`` writes;
 :func:`from_urdf` reads any serial arm from a URDF file (base link to tip link; fixed joints
-folded into the placements and the tool, fixed-attached inertials merged; meshes never read).
+folded into the placements and the tool, fixed-attached inertials merged; meshes never read);
+``ArmModel.to_urdf`` writes any arm back as URDF.
 """
 
 import numpy as np
