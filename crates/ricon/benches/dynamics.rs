@@ -1,11 +1,13 @@
 //! Core dynamics timings on the PUMA 560: inverse dynamics, mass matrix, Coriolis matrix, forward
-//! dynamics.
+//! dynamics, and the 10-s computed-torque simulation of `benches/bench_dynamics.py`.
 
 use std::time::Duration;
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use ricon::arm::dynamics::{coriolis_matrix, forward_dynamics, inverse_dynamics, mass_matrix};
 use ricon::arm::{models::puma560, ArmData};
+use ricon::control::ComputedTorque;
+use ricon::sim::{simulate, Integrator, SimOptions};
 
 fn dynamics(c: &mut Criterion) {
     let puma = puma560();
@@ -34,11 +36,52 @@ fn dynamics(c: &mut Criterion) {
     });
 }
 
+/// 10 s at 1 kHz with RK4 under computed torque (Kp = 100, Kd = 20), along a straight line in joint
+/// space from qz to qn with zero reference rates, as the Python benchmark runs it.
+fn simulation(c: &mut Criterion) {
+    let puma = puma560();
+    let (qz, qn) = (
+        puma.configuration("qz").unwrap().to_vec(),
+        puma.configuration("qn").unwrap().to_vec(),
+    );
+    let steps = 10_000;
+    let q_ref: Vec<f64> = (0..steps)
+        .flat_map(|k| {
+            let s = k as f64 / (steps - 1) as f64;
+            qz.iter().zip(&qn).map(move |(a, b)| a + s * (b - a))
+        })
+        .collect();
+    let zeros = vec![0.0; q_ref.len()];
+    let mut ct = ComputedTorque::new(puma.clone(), &[100.0; 6], &[20.0; 6], false).unwrap();
+    let options = SimOptions {
+        dt: 1e-3,
+        integrator: Integrator::Rk4,
+        torque_limit: None,
+        actuators: false,
+        samples_per_step: 1,
+    };
+    c.bench_function("simulate_computed_torque_10s", |b| {
+        b.iter(|| {
+            simulate(
+                &puma,
+                &mut ct,
+                black_box(&q_ref),
+                &zeros,
+                &zeros,
+                &qz,
+                &[0.0; 6],
+                &options,
+            )
+            .unwrap()
+        })
+    });
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = dynamics
+    targets = dynamics, simulation
 }
 criterion_main!(benches);
