@@ -1,6 +1,6 @@
 //! The workspace of the arm algorithms, sized once from a model.
 
-use nalgebra::{DMatrix, Dyn, Matrix6xX, OMatrix, Vector3, Vector6, U6};
+use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, Vector6, U6};
 
 use super::model::ArmModel;
 use crate::spatial::Pose;
@@ -37,8 +37,8 @@ pub struct ArmData {
     pub(crate) columns: Vec<[Vector3<f64>; 4]>,
     /// Each link's world-frame mass, centre of mass and inertia about it, for the dynamics.
     pub(crate) inertias: Vec<(f64, Vector3<f64>, nalgebra::Matrix3<f64>)>,
-    /// The n×n mass matrix (and its Cholesky factor) of forward dynamics.
-    pub(crate) mass: DMatrix<f64>,
+    /// The n×n mass matrix (and its Cholesky factor) of forward dynamics, row-major.
+    pub(crate) mass: Vec<f64>,
     /// n zeros, standing for q̇ = q̈ = 0.
     pub(crate) zeros: Vec<f64>,
 }
@@ -63,7 +63,7 @@ impl ArmData {
             origin_velocity: vec![Vector3::zeros(); n],
             columns: vec![[Vector3::zeros(); 4]; n],
             inertias: vec![(0.0, Vector3::zeros(), nalgebra::Matrix3::zeros()); n],
-            mass: DMatrix::zeros(n, n),
+            mass: vec![0.0; n * n],
             zeros: vec![0.0; n],
         }
     }

@@ -2,8 +2,6 @@
 //! body algorithm and a Cholesky solve. For six joints this is faster than the articulated body
 //! algorithm (measured in the crate's benchmarks), and M is at hand for the actuator terms.
 
-use nalgebra::{Cholesky, DMatrix, DVectorViewMut};
-
 use super::actuator;
 use super::crba::mass_matrix;
 use super::rnea::rnea;
@@ -54,10 +52,14 @@ pub fn forward_dynamics_with(
     check_vector("tau", tau, n)?;
     check_len("qdd", qdd, n)?;
     let mut m = std::mem::take(&mut data.mass);
-    if let Err(e) = mass_matrix(model, data, q, m.as_mut_slice()) {
-        data.mass = m;
-        return Err(e);
-    }
+    let factored = mass_matrix(model, data, q, &mut m).and_then(|()| {
+        if drives != Drives::Off {
+            actuator::add_reflected_inertia(model, &mut m);
+        }
+        cholesky(&mut m)
+    });
+    data.mass = m;
+    factored?;
     // The bias C q̇ + g from one Newton–Euler pass with q̈ = 0, on the frames just computed.
     let zeros = std::mem::take(&mut data.zeros);
     rnea(model, data, qd, &zeros, qdd);
@@ -66,7 +68,6 @@ pub fn forward_dynamics_with(
         *a = t - *a;
     }
     if drives != Drives::Off {
-        actuator::add_reflected_inertia(model, m.as_mut_slice());
         for (i, link) in model.links().iter().enumerate() {
             qdd[i] -= match drives {
                 Drives::OnWithoutCoulomb => actuator::viscous_torque(&link.actuator, qd[i]),
@@ -74,18 +75,50 @@ pub fn forward_dynamics_with(
             };
         }
     }
-    match Cholesky::new(m) {
-        Some(chol) => {
-            chol.solve_mut(&mut DVectorViewMut::from_slice(qdd, n));
-            data.mass = chol.unpack();
-            Ok(())
+    cholesky_solve(&data.mass, qdd);
+    Ok(())
+}
+
+/// Cholesky factorisation M = L·Lᵀ in place of the symmetric n×n `m` (row-major), whose lower
+/// triangle becomes L: no n×n matrix to move in and out of the workspace. The sums run in the
+/// order of nalgebra's `Cholesky`, so the results are the same to the bit.
+fn cholesky(m: &mut [f64]) -> Result<()> {
+    let n = m.len().isqrt();
+    for j in 0..n {
+        for k in 0..=j {
+            let mut x = m[j * n + k];
+            for p in 0..k {
+                x -= m[j * n + p] * m[k * n + p];
+            }
+            if k < j {
+                m[j * n + k] = x / m[k * n + k];
+            } else if x > 0.0 {
+                m[j * n + j] = x.sqrt();
+            } else {
+                // Zero, negative or NaN.
+                return Err(Error::Singular {
+                    what: "mass matrix",
+                    detail: "M(q) is not positive definite; check the link masses and inertias"
+                        .into(),
+                });
+            }
         }
-        None => {
-            data.mass = DMatrix::zeros(n, n);
-            Err(Error::Singular {
-                what: "mass matrix",
-                detail: "M(q) is not positive definite; check the link masses and inertias".into(),
-            })
+    }
+    Ok(())
+}
+
+/// Solve L·Lᵀ·x = b in place, for the factor L of [`cholesky`].
+fn cholesky_solve(l: &[f64], b: &mut [f64]) {
+    let n = b.len();
+    for i in 0..n {
+        let mut x = b[i];
+        for p in 0..i {
+            x -= l[i * n + p] * b[p];
         }
+        b[i] = x / l[i * n + i];
+    }
+    for i in (0..n).rev() {
+        let dot: f64 = (i + 1..n).map(|p| l[p * n + i] * b[p]).sum();
+        b[i] = (b[i] - dot) / l[i * n + i];
     }
 }
