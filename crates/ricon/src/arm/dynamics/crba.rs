@@ -73,6 +73,20 @@ pub fn mass_matrix(model: &ArmModel, data: &mut ArmData, q: &[f64], m: &mut [f64
     check_vector("q", q, n)?;
     check_len("M", m, n * n)?;
     update_dynamics_frames(model, data, q);
+    crba(model, data, m, |_, _| {});
+    Ok(())
+}
+
+/// M on the frames of the last [`update_dynamics_frames`], calling `with_link(data, i)` at each
+/// link from the tip, so that another backward pass can share the loop.
+#[inline(always)]
+pub(crate) fn crba(
+    model: &ArmModel,
+    data: &mut ArmData,
+    m: &mut [f64],
+    mut with_link: impl FnMut(&ArmData, usize),
+) {
+    let n = model.dof();
     for i in 0..n {
         data.axes[i] = joint_axis(model, data, i);
     }
@@ -86,6 +100,6 @@ pub fn mass_matrix(model: &ArmModel, data: &mut ArmData, q: &[f64], m: &mut [f64
             m[i * n + j] = mij;
             m[j * n + i] = mij;
         }
+        with_link(data, i);
     }
-    Ok(())
 }

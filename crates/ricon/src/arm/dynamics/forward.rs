@@ -2,9 +2,12 @@
 //! body algorithm and a Cholesky solve. For six joints this is faster than the articulated body
 //! algorithm (measured in the crate's benchmarks), and M is at hand for the actuator terms.
 
+use nalgebra::Vector3;
+
 use super::actuator;
-use super::crba::mass_matrix;
-use super::rnea::rnea;
+use super::crba::crba;
+use super::rnea::{backward_step, forward_pass};
+use super::update_dynamics_frames;
 use crate::arm::data::ArmData;
 use crate::arm::model::ArmModel;
 use crate::error::{check_len, check_vector, Error, Result};
@@ -51,19 +54,24 @@ pub fn forward_dynamics_with(
     check_vector("qd", qd, n)?;
     check_vector("tau", tau, n)?;
     check_len("qdd", qdd, n)?;
+    check_vector("q", q, n)?;
+    update_dynamics_frames(model, data, q);
+    // The bias C q̇ + g from one Newton–Euler pass with q̈ = 0. Its backward pass shares the loop of
+    // the mass matrix: the two are independent, so the processor overlaps them.
+    let zeros = std::mem::take(&mut data.zeros);
+    forward_pass(model, data, qd, &zeros);
+    data.zeros = zeros;
     let mut m = std::mem::take(&mut data.mass);
-    let factored = mass_matrix(model, data, q, &mut m).and_then(|()| {
-        if drives != Drives::Off {
-            actuator::add_reflected_inertia(model, &mut m);
-        }
-        cholesky(&mut m)
+    let mut total = (Vector3::zeros(), Vector3::zeros());
+    crba(model, data, &mut m, |data, i| {
+        qdd[i] = backward_step(model, data, i, &mut total)
     });
+    if drives != Drives::Off {
+        actuator::add_reflected_inertia(model, &mut m);
+    }
+    let factored = cholesky(&mut m);
     data.mass = m;
     factored?;
-    // The bias C q̇ + g from one Newton–Euler pass with q̈ = 0, on the frames just computed.
-    let zeros = std::mem::take(&mut data.zeros);
-    rnea(model, data, qd, &zeros, qdd);
-    data.zeros = zeros;
     for (a, t) in qdd.iter_mut().zip(tau) {
         *a = t - *a;
     }

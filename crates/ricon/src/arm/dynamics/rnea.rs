@@ -55,6 +55,15 @@ pub fn gravity_torque(
 
 /// The two passes on frames already computed for q.
 pub(crate) fn rnea(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: &[f64], tau: &mut [f64]) {
+    forward_pass(model, data, qd, qdd);
+    let mut total = (Vector3::zeros(), Vector3::zeros());
+    for i in (0..model.dof()).rev() {
+        tau[i] = backward_step(model, data, i, &mut total);
+    }
+}
+
+/// The forward pass: each link's ω, α and the acceleration of its frame origin into `data`.
+pub(crate) fn forward_pass(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: &[f64]) {
     let links = model.compiled();
     let mut omega = Vector3::zeros();
     let mut alpha = Vector3::zeros();
@@ -88,20 +97,28 @@ pub(crate) fn rnea(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: &[f64]
         data.alpha[i] = alpha;
         data.acc[i] = acc;
     }
-    let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
-    for i in (0..links.len()).rev() {
-        let (m, c, inertia) = world_inertia(data, i);
-        let (omega, alpha) = (data.omega[i], data.alpha[i]);
-        let r = c - data.frames[i + 1].translation.vector;
-        let a_c = data.acc[i] + alpha.cross(&r) + omega.cross(&omega.cross(&r));
-        let f = a_c * m;
-        force += f;
-        moment += inertia * alpha + omega.cross(&(inertia * omega)) + c.cross(&f);
-        let joint = &data.joints[i];
-        let z: Vector3<f64> = joint.rotation.matrix().column(2).into();
-        tau[i] = match links[i].kind {
-            JointKind::Revolute => z.dot(&(moment - joint.translation.vector.cross(&force))),
-            JointKind::Prismatic => z.dot(&force),
-        };
+}
+
+/// One step of the backward pass: add link `i` to the force and moment about the world origin of
+/// links i+1..n in `total`; returns the torque of joint i.
+#[inline(always)]
+pub(crate) fn backward_step(
+    model: &ArmModel,
+    data: &ArmData,
+    i: usize,
+    (force, moment): &mut (Vector3<f64>, Vector3<f64>),
+) -> f64 {
+    let (m, c, inertia) = world_inertia(data, i);
+    let (omega, alpha) = (data.omega[i], data.alpha[i]);
+    let r = c - data.frames[i + 1].translation.vector;
+    let a_c = data.acc[i] + alpha.cross(&r) + omega.cross(&omega.cross(&r));
+    let f = a_c * m;
+    *force += f;
+    *moment += inertia * alpha + omega.cross(&(inertia * omega)) + c.cross(&f);
+    let joint = &data.joints[i];
+    let z: Vector3<f64> = joint.rotation.matrix().column(2).into();
+    match model.compiled()[i].kind {
+        JointKind::Revolute => z.dot(&(*moment - joint.translation.vector.cross(force))),
+        JointKind::Prismatic => z.dot(force),
     }
 }
