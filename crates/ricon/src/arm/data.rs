@@ -37,7 +37,7 @@ pub struct ArmData {
     pub(crate) columns: Vec<[Vector3<f64>; 4]>,
     /// Each link's world-frame mass, centre of mass and inertia about it, for the dynamics.
     pub(crate) inertias: Vec<(f64, Vector3<f64>, nalgebra::Matrix3<f64>)>,
-    /// The n×n mass matrix (and its Cholesky factor) of forward dynamics, row-major.
+    /// The n×n mass matrix (and its LDLᵀ factors) of forward dynamics, row-major.
     pub(crate) mass: Vec<f64>,
     /// n zeros, standing for q̇ = q̈ = 0.
     pub(crate) zeros: Vec<f64>,

@@ -1,6 +1,7 @@
 //! Forward dynamics q̈ = M(q)⁻¹(τ − C(q, q̇)q̇ − g(q)), by the mass matrix of the composite rigid
-//! body algorithm and a Cholesky solve. For six joints this is faster than the articulated body
-//! algorithm (measured in the crate's benchmarks), and M is at hand for the actuator terms.
+//! body algorithm and an LDLᵀ (square-root-free Cholesky) solve. For six joints this is faster
+//! than the articulated body algorithm (measured in the crate's benchmarks), and M is at hand for
+//! the actuator terms.
 
 use nalgebra::Vector3;
 
@@ -69,7 +70,7 @@ pub fn forward_dynamics_with(
     if drives != Drives::Off {
         actuator::add_reflected_inertia(model, &mut m);
     }
-    let factored = cholesky(&mut m);
+    let factored = ldl(&mut m);
     data.mass = m;
     factored?;
     for (a, t) in qdd.iter_mut().zip(tau) {
@@ -83,50 +84,54 @@ pub fn forward_dynamics_with(
             };
         }
     }
-    cholesky_solve(&data.mass, qdd);
+    ldl_solve(&data.mass, qdd);
     Ok(())
 }
 
-/// Cholesky factorisation M = L·Lᵀ in place of the symmetric n×n `m` (row-major), whose lower
-/// triangle becomes L: no n×n matrix to move in and out of the workspace. The sums run in the
-/// order of nalgebra's `Cholesky`, so the results are the same to the bit.
-fn cholesky(m: &mut [f64]) -> Result<()> {
+/// Factor M = L·D·Lᵀ in place of the symmetric positive-definite n×n `m` (row-major): the unit
+/// lower triangle L below the diagonal, 1/D on it, (L·D)ᵀ above it. The chain of divisions and
+/// square roots bounds the time of a 6×6 Cholesky; with no roots and reciprocal pivots it is one
+/// division per row, and the solve has none.
+fn ldl(m: &mut [f64]) -> Result<()> {
     let n = m.len().isqrt();
     for j in 0..n {
-        for k in 0..=j {
-            let mut x = m[j * n + k];
+        let mut d = m[j * n + j];
+        for k in 0..j {
+            // (L·D)ⱼₖ into the upper triangle, which M no longer needs.
+            let mut t = m[j * n + k];
             for p in 0..k {
-                x -= m[j * n + p] * m[k * n + p];
+                t -= m[p * n + j] * m[k * n + p];
             }
-            if k < j {
-                m[j * n + k] = x / m[k * n + k];
-            } else if x > 0.0 {
-                m[j * n + j] = x.sqrt();
-            } else {
-                // Zero, negative or NaN.
-                return Err(Error::Singular {
-                    what: "mass matrix",
-                    detail: "M(q) is not positive definite; check the link masses and inertias"
-                        .into(),
-                });
-            }
+            m[k * n + j] = t;
+            let l = t * m[k * n + k];
+            m[j * n + k] = l;
+            d -= t * l;
+        }
+        if d > 0.0 {
+            m[j * n + j] = 1.0 / d;
+        } else {
+            // Zero, negative or NaN.
+            return Err(Error::Singular {
+                what: "mass matrix",
+                detail: "M(q) is not positive definite; check the link masses and inertias".into(),
+            });
         }
     }
     Ok(())
 }
 
-/// Solve L·Lᵀ·x = b in place, for the factor L of [`cholesky`].
-fn cholesky_solve(l: &[f64], b: &mut [f64]) {
+/// Solve L·D·Lᵀ·x = b in place, for the factors of [`ldl`].
+fn ldl_solve(f: &[f64], b: &mut [f64]) {
     let n = b.len();
     for i in 0..n {
-        let mut x = b[i];
         for p in 0..i {
-            x -= l[i * n + p] * b[p];
+            b[i] -= f[i * n + p] * b[p];
         }
-        b[i] = x / l[i * n + i];
     }
     for i in (0..n).rev() {
-        let dot: f64 = (i + 1..n).map(|p| l[p * n + i] * b[p]).sum();
-        b[i] = (b[i] - dot) / l[i * n + i];
+        b[i] *= f[i * n + i];
+        for p in i + 1..n {
+            b[i] -= f[p * n + i] * b[p];
+        }
     }
 }
