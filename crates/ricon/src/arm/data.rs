@@ -21,12 +21,13 @@ pub struct ArmData {
     pub(crate) jacobian: Matrix6xX<f64>,
     /// n×6 result of the singularity-robust inverse.
     pub(crate) inverse: OMatrix<f64, Dyn, U6>,
-    /// Angular velocity and acceleration of each link and linear acceleration of its frame origin
-    /// (world frame), from the forward pass of the Newton–Euler recursion.
+    /// Angular velocity ω and acceleration α of each link, and the spatial acceleration a₀ of its
+    /// point at the world origin (world frame), from the forward pass of the Newton–Euler
+    /// recursion (which keeps each link's v₀ in `origin_velocity`).
     pub(crate) omega: Vec<Vector3<f64>>,
     pub(crate) alpha: Vec<Vector3<f64>>,
-    pub(crate) acc: Vec<Vector3<f64>>,
-    /// Spatial axis of each joint about the world origin, for the mass matrix.
+    pub(crate) origin_acc: Vec<Vector3<f64>>,
+    /// Spatial axis of each joint about the world origin.
     pub(crate) axes: Vec<Vector6<f64>>,
     /// For the Coriolis matrix: each joint's axis rate ż and the velocity of its origin, each
     /// link's v₀ (velocity of its point at the world origin), and the columns of one link's
@@ -56,7 +57,7 @@ impl ArmData {
             inverse: OMatrix::<f64, Dyn, U6>::zeros(n),
             omega: vec![Vector3::zeros(); n],
             alpha: vec![Vector3::zeros(); n],
-            acc: vec![Vector3::zeros(); n],
+            origin_acc: vec![Vector3::zeros(); n],
             axes: vec![Vector6::zeros(); n],
             axis_rate: vec![Vector3::zeros(); n],
             origin_rate: vec![Vector3::zeros(); n],

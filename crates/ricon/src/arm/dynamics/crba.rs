@@ -82,14 +82,11 @@ pub fn mass_matrix(model: &ArmModel, data: &mut ArmData, q: &[f64], m: &mut [f64
 #[inline(always)]
 pub(crate) fn crba(
     model: &ArmModel,
-    data: &mut ArmData,
+    data: &ArmData,
     m: &mut [f64],
     mut with_link: impl FnMut(&ArmData, usize),
 ) {
     let n = model.dof();
-    for i in 0..n {
-        data.axes[i] = joint_axis(model, data, i);
-    }
     let mut composite = OriginInertia::zero();
     for i in (0..n).rev() {
         let (mass, c, ic) = world_inertia(data, i);

@@ -65,7 +65,7 @@ pub fn forward_dynamics_with(
     let mut m = std::mem::take(&mut data.mass);
     let mut total = (Vector3::zeros(), Vector3::zeros());
     crba(model, data, &mut m, |data, i| {
-        qdd[i] = backward_step(model, data, i, &mut total)
+        qdd[i] = backward_step(data, i, &mut total)
     });
     if drives != Drives::Off {
         actuator::add_reflected_inertia(model, &mut m);

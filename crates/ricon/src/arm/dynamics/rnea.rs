@@ -1,16 +1,16 @@
 //! Recursive Newton–Euler inverse dynamics, O(n) (Luh, Walker & Paul 1980), in the world frame.
 //!
-//! Forward pass: angular velocity ωᵢ and acceleration αᵢ of each link and the linear acceleration
-//! of its frame origin, starting from a base accelerating at −g so gravity needs no separate term.
-//! Backward pass: the total force f and the total moment about the world origin M of links i..n,
-//! accumulated from the tip; the joint torque is τᵢ = zᵢ·(M − jᵢ × f) (revolute) or zᵢ·f
-//! (prismatic).
+//! Forward pass: the spatial velocity and acceleration of each link about the world origin (ω and
+//! the velocity v₀ of the link point there; α and a₀), starting from a base accelerating at −g so
+//! gravity needs no separate term. Backward pass: the total force f and the total moment about the
+//! world origin M of links i..n, accumulated from the tip; the joint torque is sᵢᵀ·(M, f) for the
+//! joint's spatial axis sᵢ = (zᵢ, jᵢ × zᵢ) (revolute) or (0, zᵢ) (prismatic).
 
-use nalgebra::Vector3;
+use nalgebra::{Vector3, Vector6};
 
 use crate::arm::data::ArmData;
 use crate::arm::dynamics::{update_dynamics_frames, world_inertia};
-use crate::arm::model::{ArmModel, JointKind};
+use crate::arm::model::ArmModel;
 use crate::error::{check_len, check_vector, Result};
 
 /// Joint torques τ = M(q)q̈ + C(q, q̇)q̇ + g(q) of the rigid arm, into `tau`; with `actuators`, plus
@@ -58,67 +58,48 @@ pub(crate) fn rnea(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: &[f64]
     forward_pass(model, data, qd, qdd);
     let mut total = (Vector3::zeros(), Vector3::zeros());
     for i in (0..model.dof()).rev() {
-        tau[i] = backward_step(model, data, i, &mut total);
+        tau[i] = backward_step(data, i, &mut total);
     }
 }
 
-/// The forward pass: each link's ω, α and the acceleration of its frame origin into `data`.
+/// The forward pass: each link's spatial velocity (ω, v₀) and acceleration (α, a₀) into `data`,
+/// v₀ and a₀ those of the link point at the world origin. Each joint adds s·q̇ and s·q̈ + (v × s)·q̇
+/// for its spatial axis s; no joint-kind cases, no lever arms to the frame origins.
 pub(crate) fn forward_pass(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: &[f64]) {
-    let links = model.compiled();
-    let mut omega = Vector3::zeros();
-    let mut alpha = Vector3::zeros();
-    let mut acc = -model.gravity;
-    let mut origin = model.base_pose().translation.vector;
-    for (i, link) in links.iter().enumerate() {
-        let joint = data.joints[i];
-        let z: Vector3<f64> = joint.rotation.matrix().column(2).into();
-        let o = data.frames[i + 1].translation.vector;
-        let carried =
-            |p: Vector3<f64>, omega: &Vector3<f64>, alpha: &Vector3<f64>, acc: &Vector3<f64>| {
-                let r = p - origin;
-                acc + alpha.cross(&r) + omega.cross(&omega.cross(&r))
-            };
-        match link.kind {
-            JointKind::Revolute => {
-                let j = joint.translation.vector;
-                let a_j = carried(j, &omega, &alpha, &acc);
-                let omega_next = omega + z * qd[i];
-                alpha += z * qdd[i] + omega.cross(&z) * qd[i];
-                omega = omega_next;
-                let r = o - j;
-                acc = a_j + alpha.cross(&r) + omega.cross(&omega.cross(&r));
-            }
-            JointKind::Prismatic => {
-                acc = carried(o, &omega, &alpha, &acc) + z * qdd[i] + 2.0 * omega.cross(&z) * qd[i];
-            }
-        }
-        origin = o;
+    let (mut omega, mut v0) = (Vector3::zeros(), Vector3::zeros());
+    let (mut alpha, mut a0) = (Vector3::zeros(), -model.gravity);
+    for i in 0..model.dof() {
+        let (z, w) = split(&data.axes[i]);
+        omega += z * qd[i];
+        v0 += w * qd[i];
+        alpha += z * qdd[i] + omega.cross(&z) * qd[i];
+        a0 += w * qdd[i] + (omega.cross(&w) + v0.cross(&z)) * qd[i];
         data.omega[i] = omega;
+        data.origin_velocity[i] = v0;
         data.alpha[i] = alpha;
-        data.acc[i] = acc;
+        data.origin_acc[i] = a0;
     }
 }
 
 /// One step of the backward pass: add link `i` to the force and moment about the world origin of
-/// links i+1..n in `total`; returns the torque of joint i.
+/// links i+1..n in `total`; returns the torque of joint i, sᵀ·(moment, force).
 #[inline(always)]
 pub(crate) fn backward_step(
-    model: &ArmModel,
     data: &ArmData,
     i: usize,
     (force, moment): &mut (Vector3<f64>, Vector3<f64>),
 ) -> f64 {
     let (m, c, inertia) = world_inertia(data, i);
     let (omega, alpha) = (data.omega[i], data.alpha[i]);
-    let r = c - data.frames[i + 1].translation.vector;
-    let a_c = data.acc[i] + alpha.cross(&r) + omega.cross(&omega.cross(&r));
-    let f = a_c * m;
+    let v_c = data.origin_velocity[i] + omega.cross(&c);
+    let f = (data.origin_acc[i] + alpha.cross(&c) + omega.cross(&v_c)) * m;
     *force += f;
     *moment += inertia * alpha + omega.cross(&(inertia * omega)) + c.cross(&f);
-    let joint = &data.joints[i];
-    let z: Vector3<f64> = joint.rotation.matrix().column(2).into();
-    match model.compiled()[i].kind {
-        JointKind::Revolute => z.dot(&(*moment - joint.translation.vector.cross(force))),
-        JointKind::Prismatic => z.dot(force),
-    }
+    let (z, w) = split(&data.axes[i]);
+    z.dot(moment) + w.dot(force)
+}
+
+/// The angular and linear parts of a spatial axis.
+fn split(s: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    (s.fixed_rows::<3>(0).into(), s.fixed_rows::<3>(3).into())
 }
