@@ -36,10 +36,15 @@ impl OriginInertia {
 
     /// Add a body of mass `m`, centre `c` and inertia `ic` about it (world axes).
     fn add_body(&mut self, m: f64, c: &Vector3<f64>, ic: &Matrix3<f64>) {
+        // m([c]ₓ[c]ₓᵀ) = m(|c|²·1 − c·cᵀ), from m·c, which is also the first moment
+        let mc = c * m;
         self.m += m;
-        self.h += c * m;
-        // m([c]ₓ[c]ₓᵀ) = m(|c|²·1 − c·cᵀ)
-        self.i_o += ic + (Matrix3::from_diagonal_element(c.norm_squared()) - c * c.transpose()) * m;
+        self.h += mc;
+        self.i_o += ic - mc * c.transpose();
+        let d = mc.dot(c);
+        for k in 0..3 {
+            self.i_o[(k, k)] += d;
+        }
     }
 
     /// The spatial force I·s for the spatial axis s = [ω; v] (moment about the origin; force).

@@ -37,8 +37,16 @@ pub(crate) fn update_dynamics_frames(model: &ArmModel, data: &mut ArmData, q: &[
         let frame = &data.frames[i + 1];
         let r = frame.rotation.matrix();
         let com = frame.translation.vector + r * inertial.com;
-        data.inertias[i] = (inertial.mass, com, r * inertial.inertia * r.transpose());
+        data.inertias[i] = (inertial.mass, com, rotate_symmetric(r, &inertial.inertia));
     }
+}
+
+/// R·I·Rᵀ for a symmetric I: the six entries on and above the diagonal, mirrored.
+fn rotate_symmetric(r: &Matrix3<f64>, inertia: &Matrix3<f64>) -> Matrix3<f64> {
+    let a = r * inertia;
+    let e = |i: usize, j: usize| a.row(i).dot(&r.row(j));
+    let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
+    Matrix3::new(e(0, 0), xy, xz, xy, e(1, 1), yz, xz, yz, e(2, 2))
 }
 
 /// World-frame mass, centre of mass and inertia about it of link `i`, as of the last
