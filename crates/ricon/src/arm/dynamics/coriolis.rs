@@ -14,7 +14,7 @@
 use nalgebra::Vector3;
 
 use crate::arm::data::ArmData;
-use crate::arm::dynamics::{update_dynamics_frames, world_inertia};
+use crate::arm::dynamics::{split_axis, update_dynamics_frames, world_inertia};
 use crate::arm::model::{ArmModel, JointKind};
 use crate::error::{check_len, check_vector, Result};
 
@@ -36,19 +36,15 @@ pub fn coriolis_matrix(
     // origin (so any point p of the link moves at v₀ + ω × p); per joint the axis rate ż and the
     // velocity of the joint origin, both carried by the previous link.
     let (mut omega, mut v0) = (Vector3::zeros(), Vector3::zeros());
-    for (j, link) in model.compiled().iter().enumerate() {
+    for (j, &rate) in qd.iter().enumerate() {
         let joint = &data.joints[j];
         let z: Vector3<f64> = joint.rotation.matrix().column(2).into();
         let p = joint.translation.vector;
         data.axis_rate[j] = omega.cross(&z);
         data.origin_rate[j] = v0 + omega.cross(&p);
-        match link.kind {
-            JointKind::Revolute => {
-                omega += z * qd[j];
-                v0 += p.cross(&z) * qd[j];
-            }
-            JointKind::Prismatic => v0 += z * qd[j],
-        }
+        let (s_omega, s_v) = split_axis(&data.axes[j]);
+        omega += s_omega * rate;
+        v0 += s_v * rate;
         data.omega[j] = omega;
         data.origin_velocity[j] = v0;
     }

@@ -20,7 +20,7 @@ pub use forward::{forward_dynamics, forward_dynamics_with, Drives};
 pub use lagrange::lagrange_euler;
 pub use rnea::{gravity_torque, inverse_dynamics};
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, Vector3, Vector6};
 
 use super::data::ArmData;
 use super::kinematics::update_frames;
@@ -47,6 +47,11 @@ fn rotate_symmetric(r: &Matrix3<f64>, inertia: &Matrix3<f64>) -> Matrix3<f64> {
     let e = |i: usize, j: usize| a.row(i).dot(&r.row(j));
     let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
     Matrix3::new(e(0, 0), xy, xz, xy, e(1, 1), yz, xz, yz, e(2, 2))
+}
+
+/// The angular and linear parts of a spatial axis.
+pub(crate) fn split_axis(s: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    (s.fixed_rows::<3>(0).into(), s.fixed_rows::<3>(3).into())
 }
 
 /// World-frame mass, centre of mass and inertia about it of link `i`, as of the last

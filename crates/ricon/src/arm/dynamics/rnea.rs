@@ -6,10 +6,10 @@
 //! world origin M of links i..n, accumulated from the tip; the joint torque is sᵢᵀ·(M, f) for the
 //! joint's spatial axis sᵢ = (zᵢ, jᵢ × zᵢ) (revolute) or (0, zᵢ) (prismatic).
 
-use nalgebra::{Vector3, Vector6};
+use nalgebra::Vector3;
 
 use crate::arm::data::ArmData;
-use crate::arm::dynamics::{update_dynamics_frames, world_inertia};
+use crate::arm::dynamics::{split_axis, update_dynamics_frames, world_inertia};
 use crate::arm::model::ArmModel;
 use crate::error::{check_len, check_vector, Result};
 
@@ -69,7 +69,7 @@ pub(crate) fn forward_pass(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd
     let (mut omega, mut v0) = (Vector3::zeros(), Vector3::zeros());
     let (mut alpha, mut a0) = (Vector3::zeros(), -model.gravity);
     for i in 0..model.dof() {
-        let (z, w) = split(&data.axes[i]);
+        let (z, w) = split_axis(&data.axes[i]);
         omega += z * qd[i];
         v0 += w * qd[i];
         alpha += z * qdd[i] + omega.cross(&z) * qd[i];
@@ -95,11 +95,6 @@ pub(crate) fn backward_step(
     let f = (data.origin_acc[i] + alpha.cross(&c) + omega.cross(&v_c)) * m;
     *force += f;
     *moment += inertia * alpha + omega.cross(&(inertia * omega)) + c.cross(&f);
-    let (z, w) = split(&data.axes[i]);
+    let (z, w) = split_axis(&data.axes[i]);
     z.dot(moment) + w.dot(force)
-}
-
-/// The angular and linear parts of a spatial axis.
-fn split(s: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    (s.fixed_rows::<3>(0).into(), s.fixed_rows::<3>(3).into())
 }
