@@ -69,11 +69,11 @@ pub(crate) fn forward_pass(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd
     let (mut omega, mut v0) = (Vector3::zeros(), Vector3::zeros());
     let (mut alpha, mut a0) = (Vector3::zeros(), -model.gravity);
     for i in 0..model.dof() {
-        let (z, w) = split_axis(&data.axes[i]);
-        omega += z * qd[i];
-        v0 += w * qd[i];
-        alpha += z * qdd[i] + omega.cross(&z) * qd[i];
-        a0 += w * qdd[i] + (omega.cross(&w) + v0.cross(&z)) * qd[i];
+        let (s_omega, s_v) = split_axis(&data.axes[i]);
+        omega += s_omega * qd[i];
+        v0 += s_v * qd[i];
+        alpha += s_omega * qdd[i] + omega.cross(&s_omega) * qd[i];
+        a0 += s_v * qdd[i] + (omega.cross(&s_v) + v0.cross(&s_omega)) * qd[i];
         data.omega[i] = omega;
         data.origin_velocity[i] = v0;
         data.alpha[i] = alpha;
@@ -95,6 +95,6 @@ pub(crate) fn backward_step(
     let f = (data.origin_acc[i] + alpha.cross(&c) + omega.cross(&v_c)) * m;
     *force += f;
     *moment += inertia * alpha + omega.cross(&(inertia * omega)) + c.cross(&f);
-    let (z, w) = split_axis(&data.axes[i]);
-    z.dot(moment) + w.dot(force)
+    let (s_omega, s_v) = split_axis(&data.axes[i]);
+    s_omega.dot(moment) + s_v.dot(force)
 }
