@@ -1,6 +1,6 @@
 //! The workspace of the arm algorithms, sized once from a model.
 
-use nalgebra::{DMatrix, Dyn, Matrix6xX, OMatrix, Vector3, Vector6, U6};
+use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, Vector6, U6};
 
 use super::model::ArmModel;
 use crate::spatial::Pose;
@@ -21,12 +21,13 @@ pub struct ArmData {
     pub(crate) jacobian: Matrix6xX<f64>,
     /// n×6 result of the singularity-robust inverse.
     pub(crate) inverse: OMatrix<f64, Dyn, U6>,
-    /// Angular velocity and acceleration of each link and linear acceleration of its frame origin
-    /// (world frame), from the forward pass of the Newton–Euler recursion.
+    /// Angular velocity ω and acceleration α of each link, and the spatial acceleration a₀ of its
+    /// point at the world origin (world frame), from the forward pass of the Newton–Euler
+    /// recursion (which keeps each link's v₀ in `origin_velocity`).
     pub(crate) omega: Vec<Vector3<f64>>,
     pub(crate) alpha: Vec<Vector3<f64>>,
-    pub(crate) acc: Vec<Vector3<f64>>,
-    /// Spatial axis of each joint about the world origin, for the mass matrix.
+    pub(crate) origin_acc: Vec<Vector3<f64>>,
+    /// Spatial axis of each joint about the world origin.
     pub(crate) axes: Vec<Vector6<f64>>,
     /// For the Coriolis matrix: each joint's axis rate ż and the velocity of its origin, each
     /// link's v₀ (velocity of its point at the world origin), and the columns of one link's
@@ -37,8 +38,8 @@ pub struct ArmData {
     pub(crate) columns: Vec<[Vector3<f64>; 4]>,
     /// Each link's world-frame mass, centre of mass and inertia about it, for the dynamics.
     pub(crate) inertias: Vec<(f64, Vector3<f64>, nalgebra::Matrix3<f64>)>,
-    /// The n×n mass matrix (and its Cholesky factor) of forward dynamics.
-    pub(crate) mass: DMatrix<f64>,
+    /// The n×n mass matrix (and its LDLᵀ factors) of forward dynamics, row-major.
+    pub(crate) mass: Vec<f64>,
     /// n zeros, standing for q̇ = q̈ = 0.
     pub(crate) zeros: Vec<f64>,
 }
@@ -56,14 +57,14 @@ impl ArmData {
             inverse: OMatrix::<f64, Dyn, U6>::zeros(n),
             omega: vec![Vector3::zeros(); n],
             alpha: vec![Vector3::zeros(); n],
-            acc: vec![Vector3::zeros(); n],
+            origin_acc: vec![Vector3::zeros(); n],
             axes: vec![Vector6::zeros(); n],
             axis_rate: vec![Vector3::zeros(); n],
             origin_rate: vec![Vector3::zeros(); n],
             origin_velocity: vec![Vector3::zeros(); n],
             columns: vec![[Vector3::zeros(); 4]; n],
             inertias: vec![(0.0, Vector3::zeros(), nalgebra::Matrix3::zeros()); n],
-            mass: DMatrix::zeros(n, n),
+            mass: vec![0.0; n * n],
             zeros: vec![0.0; n],
         }
     }

@@ -36,10 +36,15 @@ impl OriginInertia {
 
     /// Add a body of mass `m`, centre `c` and inertia `ic` about it (world axes).
     fn add_body(&mut self, m: f64, c: &Vector3<f64>, ic: &Matrix3<f64>) {
+        // m([c]ₓ[c]ₓᵀ) = m(|c|²·1 − c·cᵀ), from m·c, which is also the first moment
+        let mc = c * m;
         self.m += m;
-        self.h += c * m;
-        // m([c]ₓ[c]ₓᵀ) = m(|c|²·1 − c·cᵀ)
-        self.i_o += ic + (Matrix3::from_diagonal_element(c.norm_squared()) - c * c.transpose()) * m;
+        self.h += mc;
+        self.i_o += ic - mc * c.transpose();
+        let d = mc.dot(c);
+        for k in 0..3 {
+            self.i_o[(k, k)] += d;
+        }
     }
 
     /// The spatial force I·s for the spatial axis s = [ω; v] (moment about the origin; force).
@@ -73,9 +78,20 @@ pub fn mass_matrix(model: &ArmModel, data: &mut ArmData, q: &[f64], m: &mut [f64
     check_vector("q", q, n)?;
     check_len("M", m, n * n)?;
     update_dynamics_frames(model, data, q);
-    for i in 0..n {
-        data.axes[i] = joint_axis(model, data, i);
-    }
+    crba(model, data, m, |_, _| {});
+    Ok(())
+}
+
+/// M on the frames of the last [`update_dynamics_frames`], calling `with_link(data, i)` at each
+/// link from the tip, so that another backward pass can share the loop.
+#[inline(always)]
+pub(crate) fn crba(
+    model: &ArmModel,
+    data: &ArmData,
+    m: &mut [f64],
+    mut with_link: impl FnMut(&ArmData, usize),
+) {
+    let n = model.dof();
     let mut composite = OriginInertia::zero();
     for i in (0..n).rev() {
         let (mass, c, ic) = world_inertia(data, i);
@@ -86,6 +102,6 @@ pub fn mass_matrix(model: &ArmModel, data: &mut ArmData, q: &[f64], m: &mut [f64
             m[i * n + j] = mij;
             m[j * n + i] = mij;
         }
+        with_link(data, i);
     }
-    Ok(())
 }

@@ -1,12 +1,14 @@
 //! Forward dynamics q̈ = M(q)⁻¹(τ − C(q, q̇)q̇ − g(q)), by the mass matrix of the composite rigid
-//! body algorithm and a Cholesky solve. For six joints this is faster than the articulated body
-//! algorithm (measured in the crate's benchmarks), and M is at hand for the actuator terms.
+//! body algorithm and an LDLᵀ (square-root-free Cholesky) solve. For six joints this is faster
+//! than the articulated body algorithm (measured in the crate's benchmarks), and M is at hand for
+//! the actuator terms.
 
-use nalgebra::{Cholesky, DMatrix, DVectorViewMut};
+use nalgebra::Vector3;
 
 use super::actuator;
-use super::crba::mass_matrix;
-use super::rnea::rnea;
+use super::crba::crba;
+use super::rnea::{backward_step, forward_pass};
+use super::update_dynamics_frames;
 use crate::arm::data::ArmData;
 use crate::arm::model::ArmModel;
 use crate::error::{check_len, check_vector, Error, Result};
@@ -53,20 +55,28 @@ pub fn forward_dynamics_with(
     check_vector("qd", qd, n)?;
     check_vector("tau", tau, n)?;
     check_len("qdd", qdd, n)?;
-    let mut m = std::mem::take(&mut data.mass);
-    if let Err(e) = mass_matrix(model, data, q, m.as_mut_slice()) {
-        data.mass = m;
-        return Err(e);
-    }
-    // The bias C q̇ + g from one Newton–Euler pass with q̈ = 0, on the frames just computed.
+    check_vector("q", q, n)?;
+    update_dynamics_frames(model, data, q);
+    // The bias C q̇ + g from one Newton–Euler pass with q̈ = 0. Its backward pass shares the loop of
+    // the mass matrix: the two are independent, so the processor overlaps them.
     let zeros = std::mem::take(&mut data.zeros);
-    rnea(model, data, qd, &zeros, qdd);
+    forward_pass(model, data, qd, &zeros);
     data.zeros = zeros;
+    let mut m = std::mem::take(&mut data.mass);
+    let mut total = (Vector3::zeros(), Vector3::zeros());
+    crba(model, data, &mut m, |data, i| {
+        qdd[i] = backward_step(data, i, &mut total)
+    });
+    if drives != Drives::Off {
+        actuator::add_reflected_inertia(model, &mut m);
+    }
+    let factored = ldl(&mut m);
+    data.mass = m;
+    factored?;
     for (a, t) in qdd.iter_mut().zip(tau) {
         *a = t - *a;
     }
     if drives != Drives::Off {
-        actuator::add_reflected_inertia(model, m.as_mut_slice());
         for (i, link) in model.links().iter().enumerate() {
             qdd[i] -= match drives {
                 Drives::OnWithoutCoulomb => actuator::viscous_torque(&link.actuator, qd[i]),
@@ -74,18 +84,54 @@ pub fn forward_dynamics_with(
             };
         }
     }
-    match Cholesky::new(m) {
-        Some(chol) => {
-            chol.solve_mut(&mut DVectorViewMut::from_slice(qdd, n));
-            data.mass = chol.unpack();
-            Ok(())
+    ldl_solve(&data.mass, qdd);
+    Ok(())
+}
+
+/// Factor M = L·D·Lᵀ in place of the symmetric positive-definite n×n `m` (row-major): the unit
+/// lower triangle L below the diagonal, 1/D on it, (L·D)ᵀ above it. The chain of divisions and
+/// square roots bounds the time of a 6×6 Cholesky; with no roots and reciprocal pivots it is one
+/// division per row, and the solve has none.
+fn ldl(m: &mut [f64]) -> Result<()> {
+    let n = m.len().isqrt();
+    for j in 0..n {
+        let mut d = m[j * n + j];
+        for k in 0..j {
+            // (L·D)ⱼₖ into the upper triangle, which M no longer needs.
+            let mut t = m[j * n + k];
+            for p in 0..k {
+                t -= m[p * n + j] * m[k * n + p];
+            }
+            m[k * n + j] = t;
+            let l = t * m[k * n + k];
+            m[j * n + k] = l;
+            d -= t * l;
         }
-        None => {
-            data.mass = DMatrix::zeros(n, n);
-            Err(Error::Singular {
+        if d > 0.0 {
+            m[j * n + j] = 1.0 / d;
+        } else {
+            // Zero, negative or NaN.
+            return Err(Error::Singular {
                 what: "mass matrix",
                 detail: "M(q) is not positive definite; check the link masses and inertias".into(),
-            })
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Solve L·D·Lᵀ·x = b in place, for the factors of [`ldl`].
+fn ldl_solve(f: &[f64], b: &mut [f64]) {
+    let n = b.len();
+    for i in 0..n {
+        for p in 0..i {
+            b[i] -= f[i * n + p] * b[p];
+        }
+    }
+    for i in (0..n).rev() {
+        b[i] *= f[i * n + i];
+        for p in i + 1..n {
+            b[i] -= f[p * n + i] * b[p];
         }
     }
 }
