@@ -18,7 +18,7 @@ def test_demo_writes_the_report(tmp_path):
     assert "Wheeled mobile robots" in run.stdout
     assert "Learning control of the PUMA 560" in run.stdout
     assert "Planning and control of wheeled robots" in run.stdout
-    assert "Any arm: numeric IK and calibration" in run.stdout
+    assert "Any arm: numeric IK, redundancy and calibration" in run.stdout
     index = (out / "index.html").read_text()
     pngs = sorted(p.name for p in out.glob("*.png"))
     assert pngs == [

@@ -12,7 +12,7 @@ import numpy as np
 from ricon import calibration, models
 from ricon.report import Chapter, Context, Section
 
-TITLE = "Any arm: numeric IK and calibration"
+TITLE = "Any arm: numeric IK, redundancy and calibration"
 STEPS = 4
 
 
