@@ -8,15 +8,14 @@ use super::model::{ArmModel, CompiledLink, DhFactors, JointKind};
 use crate::error::{check_vector, Result};
 use crate::spatial::Pose;
 
-/// J(q)·S for one link: a z rotation (or z translation) applied to the fixed part S. Only the first
-/// two rows of S mix under Rz, so this costs 12 products instead of a full pose product.
+/// J(q)·S for one link: a z rotation (or z translation) applied to the fixed part S, with the
+/// sine and cosine of q + offset already taken. Only the first two rows of S mix under Rz, so
+/// this costs 12 products instead of a full pose product.
 #[inline(always)]
-fn joint_motion(link: &CompiledLink, q: f64) -> Pose {
+fn joint_motion(link: &CompiledLink, q: f64, (sn, cs): (f64, f64)) -> Pose {
     let s = &link.post;
-    let q = q + link.offset;
     match link.kind {
         JointKind::Revolute => {
-            let (sn, cs) = q.sin_cos();
             let r = s.rotation.matrix();
             let t = &s.translation.vector;
             let rot = Matrix3::new(
@@ -37,7 +36,7 @@ fn joint_motion(link: &CompiledLink, q: f64) -> Pose {
         }
         JointKind::Prismatic => {
             let mut p = *s;
-            p.translation.vector.z += q;
+            p.translation.vector.z += q + link.offset;
             p
         }
     }
@@ -100,7 +99,7 @@ fn chain<const STORE: bool>(model: &ArmModel, data: &mut ArmData, q: &[f64], sta
         };
         t = match (&link.dh, link.kind) {
             (Some(f), JointKind::Revolute) => dh_step(&joint, f, data.sincos[i]),
-            _ => joint * joint_motion(link, q[i]),
+            _ => joint * joint_motion(link, q[i], data.sincos[i]),
         };
         if STORE {
             data.joints[i] = joint;
