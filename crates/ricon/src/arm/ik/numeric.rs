@@ -391,22 +391,43 @@ fn descend(
             continue;
         }
         it += 1;
-        let jm = masked_jacobian(model, data, &q, &o.mask)?;
+        let mut jm = masked_jacobian(model, data, &q, &o.mask)?;
         let lambda = boost
             * match o.damping {
                 Damping::Sugihara { bias } => energy + bias,
                 Damping::Chan { gain } => gain * energy,
                 Damping::Wampler { lambda } => lambda,
             };
-        let mut a = jm.tr_mul(&jm);
-        for i in 0..n {
-            a[(i, i)] += lambda.max(f64::MIN_POSITIVE);
-        }
-        let g = jm.tr_mul(&e);
-        let Some(step) = a.cholesky().map(|c| c.solve(&g)) else {
+        let solve = |jm: &DMatrix<f64>| {
+            let mut a = jm.tr_mul(jm);
+            for i in 0..n {
+                a[(i, i)] += lambda.max(f64::MIN_POSITIVE);
+            }
+            a.cholesky().map(|c| c.solve(&jm.tr_mul(&e)))
+        };
+        let Some(mut step) = solve(&jm) else {
             boost *= 10.0;
             continue;
         };
+        // A joint resting on a limit that the step pushes further out is frozen and the step
+        // re-solved without it, so the other joints take up its share instead of the clamped
+        // step leaving the pose error where it was.
+        if o.respect_limits {
+            let mut frozen = false;
+            for (i, l) in model.links().iter().enumerate() {
+                if (q[i] <= l.limits.0 && step[i] < 0.0) || (q[i] >= l.limits.1 && step[i] > 0.0) {
+                    jm.column_mut(i).fill(0.0);
+                    frozen = true;
+                }
+            }
+            if frozen {
+                let Some(s) = solve(&jm) else {
+                    boost *= 10.0;
+                    continue;
+                };
+                step = s;
+            }
+        }
         for i in 0..n {
             trial[i] = q[i] + step[i];
         }
