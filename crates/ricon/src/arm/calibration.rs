@@ -209,8 +209,14 @@ fn configurations(model: &ArmModel, qs: &[f64]) -> Result<usize> {
     Ok(k)
 }
 
-/// The measured values the nominal model predicts, so residuals at δ = 0 vanish: only the
-/// Jacobian is wanted from them.
+/// The identification Jacobian at the nominal model, measured as it predicts itself (residuals
+/// at δ = 0 vanish; only the Jacobian is wanted), for rating and choosing configurations.
+fn nominal_jacobian(model: &ArmModel, qs: &[f64], measure: Measure) -> Result<DMatrix<f64>> {
+    let zero = vec![0.0; PER_LINK * model.dof()];
+    jacobian(model, &zero, qs, measure, &predicted(model, qs, measure)?)
+}
+
+/// The measured values the nominal model predicts.
 fn predicted(model: &ArmModel, qs: &[f64], measure: Measure) -> Result<Vec<f64>> {
     let n = model.dof();
     let mut data = ArmData::new(model);
@@ -229,8 +235,7 @@ fn predicted(model: &ArmModel, qs: &[f64], measure: Measure) -> Result<Vec<f64>>
 pub fn observability(model: &ArmModel, qs: &[f64], measure: Measure) -> Result<Observability> {
     measure.check()?;
     let k = configurations(model, qs)?;
-    let zero = vec![0.0; PER_LINK * model.dof()];
-    let j = jacobian(model, &zero, qs, measure, &predicted(model, qs, measure)?)?;
+    let j = nominal_jacobian(model, qs, measure)?;
     Ok(Observability::of(&j.singular_values(), k))
 }
 
@@ -252,10 +257,8 @@ pub fn select_poses(
             count.to_string(),
         ));
     }
-    let zero = vec![0.0; PER_LINK * model.dof()];
-    let measured = predicted(model, candidates, measure)?;
-    let j = jacobian(model, &zero, candidates, measure, &measured)?;
-    let (r, p) = (measure.rows(), zero.len());
+    let j = nominal_jacobian(model, candidates, measure)?;
+    let (r, p) = (measure.rows(), j.ncols());
     let blocks: Vec<DMatrix<f64>> = (0..k).map(|c| j.rows(r * c, r).into_owned()).collect();
     // ε keeps the information matrix invertible while parameters are still unseen; it is far
     // below any identifiable direction's contribution, so it only breaks ties among those.
@@ -319,7 +322,8 @@ pub fn identify(
     // The identifiable directions V (p × m) are fixed at the nominal model, and every step stays
     // in their span: a direction the nominal geometry cannot see (d₂ + d₃ of parallel joints)
     // is only weakly visible once the errors tilt those axes, and would soak up the noise.
-    let svd = jacobian(nominal, &delta, qs, measure, measured)?.svd(false, true);
+    let mut j = jacobian(nominal, &delta, qs, measure, measured)?;
+    let svd = j.clone().svd(false, true);
     let observed = Observability::of(&svd.singular_values, k);
     let v_t = svd.v_t.expect("SVD asked for Vᵀ");
     let top = svd.singular_values.max();
@@ -330,8 +334,10 @@ pub fn identify(
     let mut iterations = 0;
     for it in 0..20 {
         iterations = it + 1;
-        let j = jacobian(nominal, &delta, qs, measure, measured)? * &v;
-        let step = j
+        if it > 0 {
+            j = jacobian(nominal, &delta, qs, measure, measured)?;
+        }
+        let step = (&j * &v)
             .svd(true, true)
             .solve(&DVector::from_column_slice(&r), CUTOFF * top)
             .map_err(|e| Error::Singular {

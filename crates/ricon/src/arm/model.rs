@@ -217,11 +217,11 @@ fn dh_post(a: f64, alpha: f64) -> Pose {
     )
 }
 
-fn z_shift(d: f64) -> Pose {
+pub(crate) fn z_shift(d: f64) -> Pose {
     Pose::translation(0.0, 0.0, d)
 }
 
-fn z_turn(theta: f64) -> Pose {
+pub(crate) fn z_turn(theta: f64) -> Pose {
     Pose::from_parts(
         Vector3::zeros().into(),
         Rotation3::from_matrix_unchecked(rot_z(theta)),

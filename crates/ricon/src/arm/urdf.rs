@@ -15,7 +15,7 @@ use std::collections::HashMap;
 
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
-use super::model::{ArmModel, Inertial, JointKind, Link};
+use super::model::{z_shift, z_turn, ArmModel, Inertial, JointKind, Link};
 use crate::error::{Error, Result};
 use crate::spatial::{homogeneous, rpy, to_rpy, Pose};
 
@@ -306,6 +306,25 @@ fn urdf_inertial(inertial: &Inertial, s: &Pose) -> urdf_rs::Inertial {
     }
 }
 
+/// A joint of `joint_type` from `links[0]` to `links[1]`, at the parent's origin, about x, with
+/// no limits: the caller sets what it has.
+fn urdf_joint(name: String, joint_type: urdf_rs::JointType, links: &[String]) -> urdf_rs::Joint {
+    let link = |name: &String| urdf_rs::LinkName { link: name.clone() };
+    urdf_rs::Joint {
+        name,
+        joint_type,
+        origin: Default::default(),
+        parent: link(&links[0]),
+        child: link(&links[1]),
+        axis: Default::default(),
+        limit: Default::default(),
+        calibration: None,
+        dynamics: None,
+        mimic: None,
+        safety_controller: None,
+    }
+}
+
 fn urdf_link(name: String, inertial: urdf_rs::Inertial) -> urdf_rs::Link {
     urdf_rs::Link {
         name,
@@ -374,31 +393,14 @@ pub fn to_urdf(model: &ArmModel) -> Result<String> {
         let (joint_type, limit) = urdf_joint_type(link, i + 1)?;
         let pre = c.pre.unwrap_or_else(Pose::identity);
         let offset = match link.kind {
-            JointKind::Revolute => Pose::from_parts(
-                Default::default(),
-                nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), c.offset),
-            ),
-            JointKind::Prismatic => Pose::translation(0.0, 0.0, c.offset),
+            JointKind::Revolute => z_turn(c.offset),
+            JointKind::Prismatic => z_shift(c.offset),
         };
-        joints.push(urdf_rs::Joint {
-            name: joint_name(i),
-            joint_type,
-            origin: urdf_pose(&(previous * pre * offset)),
-            parent: urdf_rs::LinkName {
-                link: link_names[i].clone(),
-            },
-            child: urdf_rs::LinkName {
-                link: link_names[i + 1].clone(),
-            },
-            axis: urdf_rs::Axis {
-                xyz: vec3([0.0, 0.0, 1.0]),
-            },
-            limit,
-            calibration: None,
-            dynamics: None,
-            mimic: None,
-            safety_controller: None,
-        });
+        let mut joint = urdf_joint(joint_name(i), joint_type, &link_names[i..i + 2]);
+        joint.origin = urdf_pose(&(previous * pre * offset));
+        joint.axis.xyz = vec3([0.0, 0.0, 1.0]);
+        joint.limit = limit;
+        joints.push(joint);
         links.push(urdf_link(
             link_names[i + 1].clone(),
             urdf_inertial(&link.inertial, &c.post),
@@ -406,23 +408,13 @@ pub fn to_urdf(model: &ArmModel) -> Result<String> {
         previous = c.post;
     }
     links.push(urdf_link(link_names[n + 1].clone(), Default::default()));
-    joints.push(urdf_rs::Joint {
-        name: format!("{stem}_tool_joint"),
-        joint_type: urdf_rs::JointType::Fixed,
-        origin: urdf_pose(&(previous * model.tool_pose())),
-        parent: urdf_rs::LinkName {
-            link: link_names[n].clone(),
-        },
-        child: urdf_rs::LinkName {
-            link: link_names[n + 1].clone(),
-        },
-        axis: Default::default(),
-        limit: Default::default(),
-        calibration: None,
-        dynamics: None,
-        mimic: None,
-        safety_controller: None,
-    });
+    let mut tool = urdf_joint(
+        format!("{stem}_tool_joint"),
+        urdf_rs::JointType::Fixed,
+        &link_names[n..],
+    );
+    tool.origin = urdf_pose(&(previous * model.tool_pose()));
+    joints.push(tool);
     let robot = urdf_rs::Robot {
         name: model.name.clone(),
         version: None,

@@ -449,7 +449,7 @@ fn descend(
     if let (false, Some(previous)) = (met(pos, rot), last_met) {
         (q, pos, rot) = previous;
     }
-    let success = pos <= o.position_tolerance && rot <= o.rotation_tolerance;
+    let success = met(pos, rot);
     let reason = (!success).then(|| {
         format!(
             "did not converge in {it} iterations: position error {pos:.3e} m (tolerance {:.1e}), \
