@@ -260,25 +260,25 @@ def time_ik(puma, dh, poses: np.ndarray) -> list:
             for label in LABELS:
                 dh.ikine_a(pose, label)
 
-    t_one = best_time(lambda: puma.inverse_kinematics(t, "lun"))
-    t_all = best_time(lambda: puma.inverse_kinematics_all(t))
+    # RTB ikine_a always checks its solution by FK, so ricon is timed against it with residuals.
+    t_one = best_time(lambda: puma.inverse_kinematics(t, "lun", residuals=True))
+    t_all = best_time(lambda: puma.inverse_kinematics_all(t, residuals=True))
     t_rtb_one = best_time(lambda: dh.ikine_a(t_se3, "lun"))
     t_rtb_all = best_time(rtb_all_labels)
     t_batch = best_time(lambda: puma.inverse_kinematics_all(poses))
-    t_batch_nores = best_time(lambda: puma.inverse_kinematics_all(poses, residuals=False))
-    # RTB ikine_a always checks its solution by FK, like ricon with residuals.
+    t_batch_checked = best_time(lambda: puma.inverse_kinematics_all(poses, residuals=True))
     t_rtb_batch = timeit.timeit(rtb_loop, number=1) / len(few) * len(poses)
     n = len(poses)
     return [
-        ("IK 'lun', one pose", t_one, "RTB ikine_a 'lun'", t_rtb_one),
-        ("IK all 8 branches, one pose", t_all, "RTB ikine_a x 8 labels", t_rtb_all),
+        ("IK 'lun', one pose, residuals", t_one, "RTB ikine_a 'lun'", t_rtb_one),
+        ("IK all 8 branches, one pose, residuals", t_all, "RTB ikine_a x 8 labels", t_rtb_all),
+        (f"IK all 8, batch of {n:,} poses", t_batch, "(no peer)", None),
         (
-            f"IK all 8, batch of {n:,} poses",
-            t_batch,
+            f"IK all 8, batch of {n:,}, residuals",
+            t_batch_checked,
             f"RTB ikine_a x 8, est. from {len(few)} poses",
             t_rtb_batch,
         ),
-        (f"IK all 8, batch of {n:,}, residuals=False", t_batch_nores, "(no peer)", None),
     ]
 
 

@@ -10,7 +10,7 @@ from ricon import transforms as tf
 puma = ricon.models.puma560()
 T = tf.trans(0.5, 0.2, 0.1) @ tf.rpy(0.0, np.pi / 2, 0.0)
 
-for s in puma.inverse_kinematics_all(T):
+for s in puma.inverse_kinematics_all(T, residuals=True):
     print(f"{s.config}: q = {np.round(np.degrees(s.q), 2)} deg, error {s.position_error:.1e} m")
 
 # One branch, respecting the joint limits.

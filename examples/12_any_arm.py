@@ -46,7 +46,7 @@ lo, hi = np.array(puma.limits).T
 poses = puma.forward_kinematics(lo + (hi - lo) * np.random.default_rng(1).random((1000, 6)))
 seeds = ricon.SeedTable(puma, samples=20000)
 numeric = puma.inverse_kinematics_numeric(poses, seeds.seed(poses), restarts=20)
-closed = puma.inverse_kinematics_all(poses)
+closed = puma.inverse_kinematics_all(poses, residuals=True)
 print(
     f"PUMA, 1000 poses: numeric {numeric.success.mean():.1%} solved "
     f"(worst {numeric.position_error[numeric.success].max():.1e} m), closed form all 8 branches "

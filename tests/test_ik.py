@@ -27,7 +27,7 @@ def test_every_branch_reproduces_the_pose_with_its_label(puma, rng):
     qs = rng.uniform(-np.pi, np.pi, (200, 6))
     for q in qs:
         T = puma.forward_kinematics(q)
-        sols = puma.inverse_kinematics_all(T)
+        sols = puma.inverse_kinematics_all(T, residuals=True)
         assert [s.config for s in sols] == ["lun", "luf", "ldn", "ldf", "run", "ruf", "rdn", "rdf"]
         for s in sols:
             assert s.success and s.reason is None
@@ -48,12 +48,12 @@ def test_qn_is_the_toolbox_ruf_branch(puma):
 def test_batch_is_identical_to_single(puma, rng):
     qs = rng.uniform(-np.pi, np.pi, (600, 6))
     Ts = puma.forward_kinematics(qs)
-    allb = puma.inverse_kinematics_all(Ts)
+    allb = puma.inverse_kinematics_all(Ts, residuals=True)
     one = puma.inverse_kinematics(Ts, "rdf")
     assert allb.q.shape == (600, 8, 6) and allb.success.shape == (600, 8)
     assert one.q.shape == (600, 6) and one.config == "rdf"
     for i in (0, 299, 599):
-        single = puma.inverse_kinematics_all(Ts[i])
+        single = puma.inverse_kinematics_all(Ts[i], residuals=True)
         for k, s in enumerate(single):
             np.testing.assert_array_equal(allb.q[i, k], s.q)
             assert allb.position_error[i, k] == s.position_error
@@ -91,8 +91,14 @@ def test_joint_limits_and_options(puma):
             puma.check_limits(s.q)
         else:
             assert "outside its limits" in s.reason and s.failure_code == 3
-    fast = puma.inverse_kinematics(T, "ruf", residuals=False)
-    assert np.isnan(fast.position_error) and fast.success
+    fast = puma.inverse_kinematics(T, "ruf")
+    assert fast.position_error is None and fast.rotation_error is None and fast.success
+    plain = puma.inverse_kinematics_all(puma.forward_kinematics(np.tile(puma.qn, (3, 1))))
+    assert plain.position_error is None and plain.rotation_error is None
+    # A checked branch's residual is that of FK of its q computed here.
+    s = puma.inverse_kinematics(T, "ruf", residuals=True)
+    moved = np.linalg.norm(puma.forward_kinematics(s.q)[:3, 3] - T[:3, 3])
+    assert abs(s.position_error - moved) < 1e-15 and s.position_error < 1e-12
 
 
 def test_bad_input(puma):

@@ -135,7 +135,7 @@ class ArmModel:
         *,
         theta4_ref: float = 0.0,
         respect_limits: bool = False,
-        residuals: bool = True,
+        residuals: bool = False,
     ) -> IKSolution: ...
     def inverse_dynamics(
         self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, actuators: bool = False
@@ -153,7 +153,7 @@ class ArmModel:
         *,
         theta4_ref: float = 0.0,
         respect_limits: bool = False,
-        residuals: bool = True,
+        residuals: bool = False,
     ) -> Any: ...
     def to_link_table(self, path: str | os.PathLike[str] | None = None) -> str: ...
     def to_urdf(self, path: str | os.PathLike[str] | None = None) -> str: ...

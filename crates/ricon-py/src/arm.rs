@@ -291,14 +291,25 @@ fn copy_jacobian(j: &Matrix6xX<f64>, out: &mut [f64]) {
     }
 }
 
-fn solution<'py>(py: Python<'py>, s: &IkSolution) -> PyResult<Bound<'py, PyIkSolution>> {
+fn solution<'py>(
+    py: Python<'py>,
+    s: &IkSolution,
+    residuals: bool,
+) -> PyResult<Bound<'py, PyIkSolution>> {
+    let residual = |e: f64| -> PyResult<Py<PyAny>> {
+        Ok(if residuals {
+            e.into_pyobject(py)?.into_any().unbind()
+        } else {
+            py.None()
+        })
+    };
     Bound::new(
         py,
         PyIkSolution {
             q: PyArray1::from_slice(py, &s.q).into_any().unbind(),
             success: s.success.into_pyobject(py)?.to_owned().into_any().unbind(),
-            position_error: s.position_error.into_pyobject(py)?.into_any().unbind(),
-            rotation_error: s.rotation_error.into_pyobject(py)?.into_any().unbind(),
+            position_error: residual(s.position_error)?,
+            rotation_error: residual(s.rotation_error)?,
             wrist_singular: s
                 .wrist_singular
                 .into_pyobject(py)?
@@ -688,8 +699,9 @@ impl PyArmModel {
 
     /// Closed-form inverse kinematics, one branch: config is three letters l|r (arm), u|d
     /// (elbow), n|f (wrist). T (4, 4) gives an IKSolution; T (N, 4, 4) gives one whose fields
-    /// are arrays, solved in parallel.
-    #[pyo3(signature = (t, config="lun", *, theta4_ref=0.0, respect_limits=false, residuals=true))]
+    /// are arrays, solved in parallel. residuals=True also checks every branch by forward
+    /// kinematics (position_error, rotation_error; None otherwise), which costs more than the solve.
+    #[pyo3(signature = (t, config="lun", *, theta4_ref=0.0, respect_limits=false, residuals=false))]
     fn inverse_kinematics<'py>(
         &self,
         py: Python<'py>,
@@ -709,7 +721,7 @@ impl PyArmModel {
     /// All eight closed-form branches, labelled: a list of IKSolution for T (4, 4); one
     /// IKSolution with arrays of shape (N, 8, …) for T (N, 4, 4), `config` listing the eight
     /// labels in order.
-    #[pyo3(signature = (t, *, theta4_ref=0.0, respect_limits=false, residuals=true))]
+    #[pyo3(signature = (t, *, theta4_ref=0.0, respect_limits=false, residuals=false))]
     fn inverse_kinematics_all<'py>(
         &self,
         py: Python<'py>,
@@ -741,13 +753,16 @@ impl PyArmModel {
                     let s = ik
                         .solve(&self.model, &mut data, &pose, c, options)
                         .py_err()?;
-                    Ok(solution(py, &s)?.into_any())
+                    Ok(solution(py, &s, options.residuals)?.into_any())
                 }
                 None => {
                     let all = ik
                         .solve_all(&self.model, &mut data, &pose, options)
                         .py_err()?;
-                    let list: PyResult<Vec<_>> = all.iter().map(|s| solution(py, s)).collect();
+                    let list: PyResult<Vec<_>> = all
+                        .iter()
+                        .map(|s| solution(py, s, options.residuals))
+                        .collect();
                     Ok(PyList::new(py, list?)?.into_any())
                 }
             };
@@ -768,11 +783,15 @@ impl PyArmModel {
                 .into_any()
                 .unbind(),
         };
+        let residual = |e: Option<Vec<f64>>| match e {
+            Some(e) => vec_array(py, e, &dims),
+            None => Ok(py.None()),
+        };
         let sol = PyIkSolution {
             q: vec_array(py, res.q, &qdims)?,
             success: vec_array(py, res.success, &dims)?,
-            position_error: vec_array(py, res.position_error, &dims)?,
-            rotation_error: vec_array(py, res.rotation_error, &dims)?,
+            position_error: residual(res.position_error)?,
+            rotation_error: residual(res.rotation_error)?,
             wrist_singular: vec_array(py, res.wrist_singular, &dims)?,
             config: labels,
             reason: py.None(),
@@ -785,7 +804,8 @@ impl PyArmModel {
 /// Result of a closed-form inverse kinematics solve.
 ///
 /// q: joint values (rad); success; position_error (m) and rotation_error (rad) of FK(q) against
-/// the target (NaN when residuals=False or the branch is unreachable); wrist_singular; config:
+/// the target (None unless asked for with residuals=True; NaN where the branch is unreachable);
+/// wrist_singular; config:
 /// the branch label; reason: why the branch failed (None on success; None for batches, see
 /// failure_code); failure_code: 0 success, 1 inside the shoulder offset, 2 out of reach,
 /// 3 joint limit.

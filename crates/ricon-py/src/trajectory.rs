@@ -732,7 +732,6 @@ fn branch_ik<'a>(
     move |model, data, pose, near| {
         let o = IkOptions {
             theta4_ref: near[3],
-            residuals: false,
             ..Default::default()
         };
         let s = ik.solve(model, data, &pose.to_homogeneous(), config, &o)?;

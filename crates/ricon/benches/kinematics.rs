@@ -31,8 +31,9 @@ fn kinematics(c: &mut Criterion) {
     });
     let ik = Puma560Ik::new(&puma).unwrap();
     let t = forward_kinematics(&puma, &mut data, &q).unwrap();
-    let solve_only = IkOptions {
-        residuals: false,
+    let solve_only = IkOptions::default();
+    let checked = IkOptions {
+        residuals: true,
         ..Default::default()
     };
     c.bench_function("ik_all_branches", |b| {
@@ -43,7 +44,7 @@ fn kinematics(c: &mut Criterion) {
     });
     c.bench_function("ik_all_branches_with_residuals", |b| {
         b.iter(|| {
-            ik.solve_all(&puma, &mut data, black_box(&t), &IkOptions::default())
+            ik.solve_all(&puma, &mut data, black_box(&t), &checked)
                 .unwrap()
         })
     });

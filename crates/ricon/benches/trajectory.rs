@@ -61,7 +61,6 @@ fn taylor_line(c: &mut Criterion) {
     let mut ik = |m: &ArmModel, data: &mut ArmData, pose: &Pose, near: &[f64]| {
         let o = IkOptions {
             theta4_ref: near[3],
-            residuals: false,
             ..Default::default()
         };
         Ok(solver

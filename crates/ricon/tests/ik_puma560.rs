@@ -7,12 +7,12 @@ use std::f64::consts::PI;
 
 use nalgebra::{Matrix4, Vector3};
 use rand::Rng;
-use ricon::arm::ik::{Config, Failure, IkOptions, Puma560Ik};
+use ricon::arm::ik::{pose_error, Config, Failure, IkOptions, Puma560Ik};
 use ricon::arm::{
     forward_kinematics, models::puma560, ArmData, ArmModel, Geometry, JointKind, Link,
 };
 use ricon::batch::PARALLEL_THRESHOLD;
-use ricon::spatial::{homogeneous, rpy, trans};
+use ricon::spatial::{homogeneous, pose_from_matrix, rpy, trans};
 
 fn theta_of(model: &ArmModel, q: &[f64; 6]) -> [f64; 6] {
     let mut t = *q;
@@ -36,12 +36,14 @@ fn check_model(model: &ArmModel, seed: u64) {
     let ik = Puma560Ik::new(model).unwrap();
     let mut data = ArmData::new(model);
     let mut rng = common::rng(seed);
+    let checked = IkOptions {
+        residuals: true,
+        ..Default::default()
+    };
     for _ in 0..500 {
         let q: Vec<f64> = (0..6).map(|_| rng.gen_range(-PI..PI)).collect();
         let t = forward_kinematics(model, &mut data, &q).unwrap();
-        let all = ik
-            .solve_all(model, &mut data, &t, &IkOptions::default())
-            .unwrap();
+        let all = ik.solve_all(model, &mut data, &t, &checked).unwrap();
         let mut found = false;
         for (k, sol) in all.iter().enumerate() {
             assert!(sol.success, "{:?}", sol.failure);
@@ -53,6 +55,10 @@ fn check_model(model: &ArmModel, seed: u64) {
                 sol.config.label(),
                 (tk - t).amax()
             );
+            // The residuals, from frames shared between branches, are those of a fresh FK.
+            let (pe, re) = pose_error(&pose_from_matrix(&tk), &pose_from_matrix(&t));
+            assert!((sol.position_error - pe).abs() < 1e-15, "{sol:?}");
+            assert!((sol.rotation_error - re).abs() < 1e-15, "{sol:?}");
             assert!(sol.position_error < 1e-10 && sol.rotation_error < 1e-10);
             assert_eq!(
                 Config::of(ik.dimensions(), &theta_of(model, &sol.q)),
@@ -258,17 +264,22 @@ fn parallel_batch_is_identical_to_serial() {
         let t = forward_kinematics(&puma, &mut data, &q).unwrap();
         poses.extend(t.transpose().iter());
     }
+    let checked = IkOptions {
+        residuals: true,
+        ..Default::default()
+    };
+    let plain = ik
+        .solve_batch(&puma, &poses, None, &IkOptions::default())
+        .unwrap();
+    assert!(plain.position_error.is_none() && plain.rotation_error.is_none());
     for config in [None, Some(Config::parse("rdf").unwrap())] {
-        let res = ik
-            .solve_batch(&puma, &poses, config, &IkOptions::default())
-            .unwrap();
+        let res = ik.solve_batch(&puma, &poses, config, &checked).unwrap();
+        let (pe, re) = (res.position_error.unwrap(), res.rotation_error.unwrap());
         let k = res.branches;
         assert_eq!(k, if config.is_some() { 1 } else { 8 });
         for (row, pose) in poses.chunks(16).enumerate() {
             let t = Matrix4::from_row_slice(pose);
-            let all = ik
-                .solve_all(&puma, &mut data, &t, &IkOptions::default())
-                .unwrap();
+            let all = ik.solve_all(&puma, &mut data, &t, &checked).unwrap();
             let chosen: Vec<_> = match config {
                 Some(c) => vec![all[c.index()]],
                 None => all.to_vec(),
@@ -277,7 +288,8 @@ fn parallel_batch_is_identical_to_serial() {
                 let at = row * k + j;
                 let q = &res.q[6 * at..6 * at + 6];
                 assert!(q.iter().zip(&s.q).all(|(a, b)| a.to_bits() == b.to_bits()));
-                assert_eq!(res.position_error[at].to_bits(), s.position_error.to_bits());
+                assert_eq!(pe[at].to_bits(), s.position_error.to_bits());
+                assert_eq!(re[at].to_bits(), s.rotation_error.to_bits());
                 assert_eq!(
                     (res.success[at], res.wrist_singular[at]),
                     (s.success, s.wrist_singular)

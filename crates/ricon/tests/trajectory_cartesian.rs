@@ -137,7 +137,6 @@ fn puma_ik(
     move |model, data, pose, near| {
         let options = IkOptions {
             theta4_ref: near[3],
-            residuals: false,
             ..Default::default()
         };
         let s = ik.solve(model, data, &pose.to_homogeneous(), config, &options)?;

@@ -30,7 +30,7 @@ def ik_section(ctx: Context) -> tuple[Section, list[str]]:
     lo, hi, truth = _poses(puma, rng, 10_000)
     poses = puma.forward_kinematics(truth)
     start = time.perf_counter()
-    closed = puma.inverse_kinematics_all(poses)
+    closed = puma.inverse_kinematics_all(poses, residuals=True)
     t_closed = time.perf_counter() - start
     starts = rng.uniform(lo, hi, size=(10_000, 6))
     start = time.perf_counter()

@@ -54,7 +54,7 @@ def eight_branches(ctx: Context, puma: ricon.ArmModel) -> tuple[Section, str]:
     from ricon.plot import arm_3d, configure_3d
 
     T = puma.forward_kinematics(puma.qn)
-    solutions = puma.inverse_kinematics_all(T)
+    solutions = puma.inverse_kinematics_all(T, residuals=True)
     fig = plt.figure(figsize=(16, 8.4))
     rows = [["branch", *[f"q{i + 1} (deg)" for i in range(6)], "pos. err (m)", "rot. err (rad)"]]
     for i, s in enumerate(solutions):
@@ -167,12 +167,14 @@ def batch_timing(puma: ricon.ArmModel, n: int = 100_000) -> str:
     q = np.random.default_rng(1).uniform(-np.pi, np.pi, (n, 6))
     T = puma.forward_kinematics(q)
     start = time.perf_counter()
-    sol = puma.inverse_kinematics_all(T)
-    seconds = time.perf_counter() - start
+    puma.inverse_kinematics_all(T)
+    solved = time.perf_counter() - start
+    sol = puma.inverse_kinematics_all(T, residuals=True)
+    checked = time.perf_counter() - start - solved
     worst = float(np.nanmax(sol.position_error[sol.success]))
     return (
-        f"all 8 IK branches of {n:,} random poses in {seconds * 1e3:.0f} ms "
-        f"(parallel, worst position residual {worst:.1e} m)"
+        f"all 8 IK branches of {n:,} random poses in {solved * 1e3:.0f} ms, parallel "
+        f"({checked * 1e3:.0f} ms with every branch checked by FK: worst residual {worst:.1e} m)"
     )
 
 

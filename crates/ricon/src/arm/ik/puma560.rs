@@ -29,6 +29,9 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
+// musl's inverse trigonometry (the libm crate): no rounding-mode save and restore around each
+// call, unlike glibc's, so the 17 atan2 of a pose overlap; a fifth faster here, within an ulp.
+use libm::{acos, asin, atan2};
 use nalgebra::{Complex, Matrix3, Matrix4, Vector3};
 
 use crate::arm::data::ArmData;
@@ -183,9 +186,10 @@ pub struct IkSolution {
     pub q: [f64; 6],
     pub config: Config,
     pub success: bool,
-    /// ‖p(q) − p‖ of the forward kinematics of `q` against the target (m); NaN when unreachable.
+    /// ‖p(q) − p‖ of the forward kinematics of `q` against the target (m); NaN when not asked
+    /// for ([`IkOptions::residuals`]) or unreachable.
     pub position_error: f64,
-    /// Angle of R(q)ᵀR between the forward kinematics of `q` and the target (rad).
+    /// Angle of R(q)ᵀR between the forward kinematics of `q` and the target (rad), NaN likewise.
     pub rotation_error: f64,
     /// True when sin θ₅ < 1e-12 and θ₄ was taken from the reference.
     pub wrist_singular: bool,
@@ -219,8 +223,9 @@ pub struct IkOptions {
     pub theta4_ref: f64,
     /// Fail branches outside the joint limits (trying ±2π first), instead of ignoring limits.
     pub respect_limits: bool,
-    /// Check every branch by forward kinematics and report its residuals (on by default); when
-    /// off, the residual fields are NaN, meaning "not computed".
+    /// Check every branch by forward kinematics and report its residuals. Off by default: the
+    /// check costs more than the solve (the closed form is exact to round-off, which the tests
+    /// prove), so it is for callers who want the proof per pose.
     pub residuals: bool,
 }
 
@@ -229,7 +234,7 @@ impl Default for IkOptions {
         IkOptions {
             theta4_ref: 0.0,
             respect_limits: false,
-            residuals: true,
+            residuals: false,
         }
     }
 }
@@ -380,9 +385,10 @@ impl Puma560Ik {
         options: &IkOptions,
     ) -> Result<[IkSolution; 8]> {
         let mut out = [UNSOLVED; 8];
-        self.solve_branches(model, data, t, None, options, |s| {
-            out[s.config.index()] = *s
-        })?;
+        let target = self.solve_branches(t, None, options, |s| out[s.config.index()] = *s)?;
+        if options.residuals {
+            check_solutions(model, data, &target, &mut out);
+        }
         Ok(out)
     }
 
@@ -396,23 +402,24 @@ impl Puma560Ik {
         options: &IkOptions,
     ) -> Result<IkSolution> {
         let mut out = UNSOLVED;
-        self.solve_branches(model, data, t, Some(config), options, |s| out = *s)?;
+        let target = self.solve_branches(t, Some(config), options, |s| out = *s)?;
+        if options.residuals {
+            check_solutions(model, data, &target, std::slice::from_mut(&mut out));
+        }
         Ok(out)
     }
 
     /// The task graph θ₁ → (θ₂, θ₃) → (θ₄, θ₅, θ₆) over every branch, or only `only`'s. Angles are
     /// carried as unit complex numbers e^{iθ} so each is composed by products, and only the
     /// angles returned go through atan2. Every branch asked for is passed to `emit` once, solved
-    /// or failed, in no particular order.
+    /// or failed, in no particular order, without residuals. Returns the target pose.
     fn solve_branches(
         &self,
-        model: &ArmModel,
-        data: &mut ArmData,
         t: &Matrix4<f64>,
         only: Option<Config>,
         options: &IkOptions,
         mut emit: impl FnMut(&IkSolution),
-    ) -> Result<()> {
+    ) -> Result<Pose> {
         check_transform("T", t, ROTATION_TOLERANCE)?;
         let target = pose_from_matrix(t);
         let dims = &self.dims;
@@ -434,7 +441,7 @@ impl Puma560Ik {
         };
         let radius = (p.x * p.x + p.y * p.y).sqrt();
         let e_phi = unit(p.x, p.y);
-        let phi = p.y.atan2(p.x);
+        let phi = atan2(p.y, p.x);
         let e_beta = Complex::new(dims.a3 / dims.l3, dims.d4 / dims.l3);
         for right in [false, true] {
             if !wanted(right, None) {
@@ -463,7 +470,7 @@ impl Puma560Ik {
             } else {
                 let ratio = ratio.clamp(-1.0, 1.0);
                 let (s, e_s) = (
-                    ratio.asin(),
+                    asin(ratio),
                     Complex::new((1.0 - ratio * ratio).sqrt(), ratio),
                 );
                 if right {
@@ -493,7 +500,7 @@ impl Puma560Ik {
             }
             let cos_gamma = cos_gamma.clamp(-1.0, 1.0);
             let (gamma_mag, sin_gamma_mag) =
-                (cos_gamma.acos(), (1.0 - cos_gamma * cos_gamma).sqrt());
+                (acos(cos_gamma), (1.0 - cos_gamma * cos_gamma).sqrt());
             let e_shoulder = unit(r, h);
             for up in [true, false] {
                 if !wanted(right, Some(up)) {
@@ -506,7 +513,7 @@ impl Puma560Ik {
                 // θ₂ = ∠(r, h) − ∠(a₂ + l₃e^{iγ}): the wrist direction less the forearm's lead.
                 let e2 =
                     e_shoulder * unit(dims.a2 + dims.l3 * e_gamma.re, dims.l3 * e_gamma.im).conj();
-                let theta2 = e2.im.atan2(e2.re);
+                let theta2 = atan2(e2.im, e2.re);
                 let e23 = e2 * e_gamma * e_beta.conj();
                 let (c23, s23) = (e23.re, e23.im);
                 // R₀³ = Rz(θ₁)·Rx(90°)·Rz(θ₂ + θ₃)·Rx(−90°), written out.
@@ -529,30 +536,20 @@ impl Puma560Ik {
                         continue;
                     }
                     let theta = [theta1, theta2, theta3, t4, t5, t6];
-                    // The flipped wrist shares joints 1–3 with the branch just checked.
-                    let reuse = if flip && only.is_none() { 3 } else { 0 };
-                    emit(&self.finish(
-                        model, data, &target, theta, config, singular, options, reuse,
-                    ));
+                    emit(&self.finish(theta, config, singular, options));
                 }
             }
         }
-        Ok(())
+        Ok(target)
     }
 
-    /// Joint values from DH angles: offsets removed, wrapped, limits applied, residuals computed
-    /// (by forward kinematics from link `reuse_links` on, the earlier frames being current).
-    #[allow(clippy::too_many_arguments)]
+    /// Joint values from DH angles: offsets removed, wrapped, limits applied.
     fn finish(
         &self,
-        model: &ArmModel,
-        data: &mut ArmData,
-        target: &Pose,
         theta: [f64; 6],
         config: Config,
         wrist_singular: bool,
         options: &IkOptions,
-        reuse_links: usize,
     ) -> IkSolution {
         let dims = &self.dims;
         let mut q = [0.0; 6];
@@ -576,20 +573,13 @@ impl Puma560Ik {
                 }
             }
         }
-        let (position_error, rotation_error) = if options.residuals {
-            update_frames_from(model, data, &q, reuse_links);
-            pose_error(&data.tool, target)
-        } else {
-            (f64::NAN, f64::NAN)
-        };
         IkSolution {
             q,
             config,
             success: failure.is_none(),
-            position_error,
-            rotation_error,
             wrist_singular,
             failure,
+            ..UNSOLVED
         }
     }
 }
@@ -602,8 +592,9 @@ pub struct IkResults {
     /// Joint values, 6 per entry.
     pub q: Vec<f64>,
     pub success: Vec<bool>,
-    pub position_error: Vec<f64>,
-    pub rotation_error: Vec<f64>,
+    /// Position and rotation residuals, when [`IkOptions::residuals`] asked for them.
+    pub position_error: Option<Vec<f64>>,
+    pub rotation_error: Option<Vec<f64>>,
     pub wrist_singular: Vec<bool>,
     /// [`Failure::code`], 0 on success.
     pub failure: Vec<u8>,
@@ -614,8 +605,6 @@ type BatchRow<'a> = (
     &'a [f64],
     &'a mut [f64],
     &'a mut [bool],
-    &'a mut [f64],
-    &'a mut [f64],
     &'a mut [bool],
     &'a mut [u8],
 );
@@ -646,23 +635,19 @@ impl Puma560Ik {
             branches: k,
             q: vec![0.0; 6 * n * k],
             success: vec![false; n * k],
-            position_error: vec![0.0; n * k],
-            rotation_error: vec![0.0; n * k],
+            position_error: None,
+            rotation_error: None,
             wrist_singular: vec![false; n * k],
             failure: vec![0; n * k],
         };
-        let solve_one = |data: &mut ArmData,
-                         (row, (t, q, ok, pe, re, ws, fc)): (usize, BatchRow<'_>)|
-         -> Result<()> {
+        let solve_one = |(row, (t, q, ok, ws, fc)): (usize, BatchRow<'_>)| -> Result<()> {
             let t = Matrix4::from_row_slice(t);
             // Results go straight into this pose's slots: branch order, or slot 0 for one branch.
             let slot = |c: &Config| if config.is_some() { 0 } else { c.index() };
-            self.solve_branches(model, data, &t, config, options, |s| {
+            self.solve_branches(&t, config, options, |s| {
                 let j = slot(&s.config);
                 q[6 * j..6 * j + 6].copy_from_slice(&s.q);
                 ok[j] = s.success;
-                pe[j] = s.position_error;
-                re[j] = s.rotation_error;
                 ws[j] = s.wrist_singular;
                 fc[j] = s.failure.map_or(0, |f| f.code());
             })
@@ -676,8 +661,6 @@ impl Puma560Ik {
             poses.par_chunks(16),
             out.q.par_chunks_mut(6 * k),
             out.success.par_chunks_mut(k),
-            out.position_error.par_chunks_mut(k),
-            out.rotation_error.par_chunks_mut(k),
             out.wrist_singular.par_chunks_mut(k),
             out.failure.par_chunks_mut(k),
         );
@@ -686,12 +669,74 @@ impl Puma560Ik {
             .into_par_iter()
             .with_min_len(crate::batch::PARALLEL_THRESHOLD)
             .enumerate()
-            .map_init(
-                || ArmData::new(model),
-                |data, item| solve_one(data, item).err(),
+            .map(solve_one)
+            .find_map_first(Result::err);
+        if let Some(e) = first_error {
+            return Err(e);
+        }
+        if options.residuals {
+            let (mut pe, mut re) = (vec![0.0; n * k], vec![0.0; n * k]);
+            (
+                poses.par_chunks(16),
+                out.q.par_chunks(6 * k),
+                pe.par_chunks_mut(k),
+                re.par_chunks_mut(k),
             )
-            .find_map_first(|e| e);
-        first_error.map_or(Ok(out), Err)
+                .into_par_iter()
+                .with_min_len(crate::batch::PARALLEL_THRESHOLD)
+                .for_each_init(
+                    || ArmData::new(model),
+                    |data, (t, q, pe, re)| {
+                        let target = pose_from_matrix(&Matrix4::from_row_slice(t));
+                        check_branches(model, data, &target, q, pe, re);
+                    },
+                );
+            (out.position_error, out.rotation_error) = (Some(pe), Some(re));
+        }
+        Ok(out)
+    }
+}
+
+/// Fill in the residuals of `solutions`, in order, by [`check_branches`].
+fn check_solutions(
+    model: &ArmModel,
+    data: &mut ArmData,
+    target: &Pose,
+    solutions: &mut [IkSolution],
+) {
+    let mut q = [0.0; 48];
+    let (mut pe, mut re) = ([0.0; 8], [0.0; 8]);
+    let k = solutions.len();
+    for (qj, s) in q.chunks_mut(6).zip(solutions.iter()) {
+        qj.copy_from_slice(&s.q);
+    }
+    check_branches(model, data, target, &q[..6 * k], &mut pe[..k], &mut re[..k]);
+    for (j, s) in solutions.iter_mut().enumerate() {
+        (s.position_error, s.rotation_error) = (pe[j], re[j]);
+    }
+}
+
+/// Position and rotation residuals of the forward kinematics of each branch's joint values `qs`
+/// (6 per branch) against `target`; NaN for unsolved branches. Each branch reuses the frames of
+/// the joints it shares with the last branch checked, as the branches of one arm and elbow do.
+fn check_branches(
+    model: &ArmModel,
+    data: &mut ArmData,
+    target: &Pose,
+    qs: &[f64],
+    position_error: &mut [f64],
+    rotation_error: &mut [f64],
+) {
+    let mut last: Option<&[f64]> = None;
+    for ((q, pe), re) in qs.chunks(6).zip(position_error).zip(rotation_error) {
+        if q[0].is_nan() {
+            (*pe, *re) = (f64::NAN, f64::NAN);
+            continue;
+        }
+        let shared = last.map_or(0, |l| l.iter().zip(q).take_while(|(a, b)| a == b).count());
+        update_frames_from(model, data, q, shared);
+        (*pe, *re) = pose_error(&data.tool, target);
+        last = Some(q);
     }
 }
 
@@ -727,14 +772,14 @@ fn wrist_angles(m: &Matrix3<f64>, theta4_ref: f64) -> ([f64; 3], bool) {
         (theta4_ref, theta4_ref.sin_cos())
     } else {
         (
-            m[(1, 2)].atan2(m[(0, 2)]),
+            atan2(m[(1, 2)], m[(0, 2)]),
             (m[(1, 2)] / sin5, m[(0, 2)] / sin5),
         )
     };
     let n02 = c4 * m[(0, 2)] + s4 * m[(1, 2)];
     let n10 = -s4 * m[(0, 0)] + c4 * m[(1, 0)];
     let n11 = -s4 * m[(0, 1)] + c4 * m[(1, 1)];
-    ([theta4, (-n02).atan2(m[(2, 2)]), n10.atan2(n11)], singular)
+    ([theta4, atan2(-n02, m[(2, 2)]), atan2(n10, n11)], singular)
 }
 
 /// The flipped wrist: Rz(θ₄ + π)·Ry(θ₅)·Rz(θ₆ + π) is the same rotation as Rz(θ₄)·Ry(−θ₅)·Rz(θ₆).
