@@ -115,6 +115,32 @@ pub fn output<'py>(
     }
 }
 
+/// The array for [`map_items`]-style results: the caller's `out` (checked) or a new one left
+/// uninitialised, to be filled through [`zeroed_first`] so every element is written. Zeroing row
+/// by row in the workers, in cache, replaces calloc's serial memset of the whole batch.
+fn output_rows<'py>(
+    py: Python<'py>,
+    out: Option<&Bound<'py, PyAny>>,
+    dims: &[usize],
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    match out {
+        // SAFETY: every element is written (zeroed, then filled by `f`) before Python sees it;
+        // on an error the array is dropped unseen.
+        None => Ok(unsafe { PyArrayDyn::<f64>::new(py, dims, false) }),
+        Some(_) => output(py, out, dims),
+    }
+}
+
+/// `f` writing into an output row that starts zeroed, as from a fresh `zeros` array.
+fn zeroed_first<D>(
+    f: impl Fn(&mut D, &[f64], &mut [f64]) -> ricon::Result<()>,
+) -> impl Fn(&mut D, &[f64], &mut [f64]) -> ricon::Result<()> {
+    move |data, x, y| {
+        y.fill(0.0);
+        f(data, x, y)
+    }
+}
+
 /// A mutable borrow of the caller's `out`, refused (not a panic) when it shares memory with an
 /// input borrowed for the same call.
 pub fn writable<'py>(y: &Bound<'py, PyArrayDyn<f64>>) -> PyResult<PyReadwriteArrayDyn<'py, f64>> {
@@ -163,11 +189,12 @@ where
     I: Fn() -> D,
     F: Fn(&mut D, &[f64], &mut [f64]) -> ricon::Result<()>,
 {
-    let y = output(py, out, out_item)?;
+    let y = output_rows(py, out, out_item)?;
+    let f = zeroed_first(f);
     let mut borrowed = out.map(|_| writable(&y)).transpose()?;
     let ys = match borrowed.as_mut() {
         Some(yw) => yw.as_slice_mut()?,
-        // SAFETY: `y` was created by `output` above and has not been shared with anyone.
+        // SAFETY: `y` was created by `output_rows` above and has not been shared with anyone.
         None => unsafe { y.as_slice_mut()? },
     };
     match single {
@@ -243,10 +270,11 @@ where
     };
     let mut dims = vec![rows];
     dims.extend(out_item);
-    let y = output(py, None, &dims)?;
-    // SAFETY: `y` was created by `output` above and has not been shared with anyone.
+    let y = output_rows(py, None, &dims)?;
+    // SAFETY: `y` was created by `output_rows` above and has not been shared with anyone.
     let ys = unsafe { y.as_slice_mut()? };
     let out_w = out_item.iter().product();
+    let f = zeroed_first(f);
     py.detach(|| {
         let workspace = || (init(), vec![0.0; width]);
         map_indexed(rows, ys, out_w, workspace, |(data, buf), r, row| {
@@ -300,7 +328,8 @@ where
     let batch = batch_of(name, xa.shape(), item)?;
     let mut dims: Vec<usize> = batch.into_iter().collect();
     dims.extend(out_item);
-    let y = output(py, out, &dims)?;
+    let y = output_rows(py, out, &dims)?;
+    let f = zeroed_first(f);
     {
         let xs = xa.as_slice()?;
         // A caller's `out` is borrowed through numpy's borrow checker; an array made here has no
@@ -308,7 +337,7 @@ where
         let mut borrowed = out.map(|_| writable(&y)).transpose()?;
         let ys = match borrowed.as_mut() {
             Some(yw) => yw.as_slice_mut()?,
-            // SAFETY: `y` was created by `output` above and has not been shared with anyone.
+            // SAFETY: `y` was created by `output_rows` above and has not been shared with anyone.
             None => unsafe { y.as_slice_mut()? },
         };
         match (batch, single) {
