@@ -2,7 +2,7 @@
 //! analytic error dynamics, PD + gravity reaching a set-point, divergence reported as such.
 
 use ricon::arm::models::puma560;
-use ricon::control::{ComputedTorque, FeedForward, Pd, PdGravity, Pid};
+use ricon::control::{ArmController, ComputedTorque, FeedForward, Pd, PdGravity, Pid, Setpoint};
 use ricon::sim::{simulate, Integrator, SimOptions};
 use ricon::Error;
 
@@ -90,6 +90,71 @@ fn computed_torque_with_the_exact_model_follows_the_error_dynamics() {
             // The controller holds its torque over each 1 ms step: a deviation of order ω·dt·e0.
             let got = res.error[k * 6 + j];
             assert!((got - expected).abs() < 2e-2 * e0.abs(), "t {t} joint {j}");
+        }
+    }
+}
+
+/// A controller seen only through `step`, so the simulator cannot hand it the plant's terms.
+struct OwnTerms(ComputedTorque);
+
+impl ArmController for OwnTerms {
+    fn step(
+        &mut self,
+        t: f64,
+        dt: f64,
+        q: &[f64],
+        qd: &[f64],
+        r: &Setpoint<'_>,
+        tau: &mut [f64],
+    ) -> ricon::Result<()> {
+        self.0.step(t, dt, q, qd, r, tau)
+    }
+}
+
+#[test]
+fn computed_torque_on_the_plant_terms_matches_its_own_newton_euler() {
+    let puma = puma560();
+    let target = [0.2, 0.6, -0.3, 0.4, 0.5, 0.1];
+    let steps = 500;
+    let (q_ref, zeros) = hold(&target, steps);
+    let qd_ref: Vec<f64> = (0..steps * 6).map(|i| 0.1 * (i % 7) as f64).collect();
+    for (integrator, actuators) in [
+        (Integrator::Rk4, false),
+        (Integrator::Rk4, true),
+        (Integrator::SemiImplicitEuler, true),
+        (
+            Integrator::DormandPrince {
+                rtol: 1e-8,
+                atol: 1e-10,
+            },
+            false,
+        ),
+    ] {
+        let opts = SimOptions {
+            actuators,
+            torque_limit: Some(vec![80.0; 6]),
+            ..options(1e-3, integrator)
+        };
+        let make = || ComputedTorque::new(puma560(), &[100.0; 6], &[20.0; 6], actuators).unwrap();
+        let run = |ctrl: &mut dyn ArmController| {
+            let q0 = [0.1, -0.2, 0.3, 0.0, 0.2, -0.1];
+            simulate(&puma, ctrl, &q_ref, &qd_ref, &zeros, &q0, &[0.5; 6], &opts).unwrap()
+        };
+        let (shared, own) = (run(&mut make()), run(&mut OwnTerms(make())));
+        for (a, b) in [
+            (&shared.q, &own.q),
+            (&shared.qd, &own.qd),
+            (&shared.tau, &own.tau),
+        ] {
+            let scale = b.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+            let diff = a
+                .iter()
+                .zip(b)
+                .fold(0.0, |m: f64, (x, y)| m.max((x - y).abs()));
+            assert!(
+                diff <= 1e-12 * scale,
+                "{integrator:?}, actuators {actuators}: {diff:e}"
+            );
         }
     }
 }

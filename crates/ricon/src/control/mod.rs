@@ -48,6 +48,14 @@ pub struct Setpoint<'a> {
     pub qdd: &'a [f64],
 }
 
+/// The plant's rigid-arm terms at the measured state (q, q̇), which the simulator computes for its
+/// first integrator stage anyway: M(q) (n×n row-major) and the bias C(q, q̇)q̇ + g(q).
+#[derive(Debug, Clone, Copy)]
+pub struct PlantTerms<'a> {
+    pub mass: &'a [f64],
+    pub bias: &'a [f64],
+}
+
 /// A joint-torque controller sampled once per control period.
 pub trait ArmController: Send {
     /// Torques `tau` for the measured state (q, q̇) at time `t` and the set-point `r`; `dt` is the
@@ -61,6 +69,28 @@ pub trait ArmController: Send {
         r: &Setpoint<'_>,
         tau: &mut [f64],
     ) -> Result<()>;
+
+    /// The model the controller evaluates at the measured state, if any. When it equals the
+    /// plant's, the simulator calls [`ArmController::step_with_plant`] instead of `step`.
+    fn model(&self) -> Option<&ArmModel> {
+        None
+    }
+
+    /// [`ArmController::step`] given the plant's terms at (q, q̇), for a controller whose
+    /// [`ArmController::model`] is the plant's: it may use them instead of evaluating its own.
+    #[allow(clippy::too_many_arguments)]
+    fn step_with_plant(
+        &mut self,
+        t: f64,
+        dt: f64,
+        q: &[f64],
+        qd: &[f64],
+        r: &Setpoint<'_>,
+        _plant: &PlantTerms<'_>,
+        tau: &mut [f64],
+    ) -> Result<()> {
+        self.step(t, dt, q, qd, r, tau)
+    }
 
     /// Forget internal state (integrators) before a new run.
     fn reset(&mut self) {}

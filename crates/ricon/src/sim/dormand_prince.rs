@@ -63,7 +63,7 @@ const MAX_STEPS: usize = 100_000;
 #[derive(Debug, Clone)]
 pub(crate) struct DormandPrince {
     k: [Vec<f64>; 7],
-    /// x' at the start of the last call.
+    /// x' at the start, which the caller writes before each call (it has it from other work).
     pub start: Vec<f64>,
     stage: Vec<f64>,
     next: Vec<f64>,
@@ -82,7 +82,8 @@ impl DormandPrince {
         }
     }
 
-    /// Advance x' = f(t, x) from t over `span` to within the tolerances; returns the steps taken.
+    /// Advance x' = f(t, x) from t over `span` to within the tolerances, from x' at t in `start`;
+    /// returns the steps taken.
     /// The solution at each of the increasing `outputs` times (within (t, t + span]) is written to
     /// `dense` (one row of x.len() values each) from the continuous extension of the step that
     /// contains it, so output times never shorten the steps.
@@ -104,8 +105,7 @@ impl DormandPrince {
         if self.h <= 0.0 || self.h > span {
             self.h = span;
         }
-        f(now, x, &mut self.k[0])?;
-        self.start.copy_from_slice(&self.k[0]);
+        self.k[0].copy_from_slice(&self.start);
         let mut steps = 0;
         let mut next_output = 0;
         // Stop within round-off of the end rather than take a vanishing last step.

@@ -8,6 +8,10 @@
 //! integrator thus never meets the discontinuity: fixed-step runs stay stable and adaptive runs do
 //! not shrink their steps to nothing at a stick (the price: near q̇ = 0 the friction direction lags
 //! by at most one control step).
+//!
+//! Each step starts from the plant's M(q) and bias C q̇ + g at the sampled state; a controller whose
+//! model is the plant's (computed torque) is handed them through
+//! [`ArmController::step_with_plant`] rather than evaluating the same terms again.
 
 mod dormand_prince;
 pub mod mobile;
@@ -16,9 +20,10 @@ use dormand_prince::DormandPrince;
 
 use crate::arm::dynamics::actuator::coulomb_torque;
 use crate::arm::dynamics::energy::energy_on_frames;
-use crate::arm::dynamics::{energy, forward_dynamics_with, Drives};
+use crate::arm::dynamics::forward::{accelerate, rigid_terms};
+use crate::arm::dynamics::{forward_dynamics_with, Drives};
 use crate::arm::{ArmData, ArmModel};
-use crate::control::{ArmController, Setpoint};
+use crate::control::{ArmController, PlantTerms, Setpoint};
 use crate::error::{check_len, check_vector, Error, Result};
 
 /// The integration scheme of the plant.
@@ -149,15 +154,29 @@ pub fn simulate(
     let interior: Vec<f64> = (1..dense).map(|j| dt * j as f64 / dense as f64).collect();
     let mut between = vec![0.0; interior.len() * 2 * n];
     controller.reset();
+    // A controller on the plant's own model takes the plant's terms instead of its own.
+    let shared = controller.model() == Some(model);
     for k in 0..steps {
         let t = k as f64 * dt;
+        let diverged = |e| match e {
+            Error::NonFinite { .. } => Error::Diverged {
+                time: t,
+                detail: format!("an integrator stage left the finite range ({e})"),
+            },
+            other => other,
+        };
         let rows = k * n..(k + 1) * n;
         let r = Setpoint {
             q: &q_ref[rows.clone()],
             qd: &qd_ref[rows.clone()],
             qdd: &qdd_ref[rows],
         };
-        controller.step(t, dt, &q, &qd, &r, &mut tau)?;
+        let terms = plant.sample(&q, &qd).map_err(diverged)?;
+        if shared {
+            controller.step_with_plant(t, dt, &q, &qd, &r, &terms, &mut tau)?;
+        } else {
+            controller.step(t, dt, &q, &qd, &r, &mut tau)?;
+        }
         if let Some(limit) = &options.torque_limit {
             for (x, l) in tau.iter_mut().zip(limit) {
                 *x = x.clamp(-l, *l);
@@ -180,7 +199,7 @@ pub fn simulate(
             out.dense_qd.extend_from_slice(&qd);
         }
         let (qdd, start_energy) = plant
-            .step(
+            .advance(
                 &mut q,
                 &mut qd,
                 &tau,
@@ -189,13 +208,7 @@ pub fn simulate(
                 &interior,
                 &mut between,
             )
-            .map_err(|e| match e {
-                Error::NonFinite { .. } => Error::Diverged {
-                    time: t,
-                    detail: format!("an integrator stage left the finite range ({e})"),
-                },
-                other => other,
-            })?;
+            .map_err(diverged)?;
         out.qdd.extend_from_slice(qdd);
         out.energy.push(start_energy);
         for (j, row) in between.chunks(2 * n).enumerate() {
@@ -259,12 +272,38 @@ impl<'a> Plant<'a> {
         }
     }
 
+    /// The rigid-arm terms at the state (q, q̇) a step starts from, kept for the step's first
+    /// stage, and the energy T + V there (from the same frames).
+    pub(crate) fn sample(&mut self, q: &[f64], qd: &[f64]) -> Result<PlantTerms<'_>> {
+        rigid_terms(self.model, &mut self.data, q, qd, &mut self.a[0])?;
+        self.start_energy = energy_on_frames(self.model, &self.data, qd);
+        Ok(PlantTerms {
+            mass: &self.data.mass,
+            bias: &self.a[0],
+        })
+    }
+
     /// Advance (q, q̇) by `dt` under constant `tau`; returns the acceleration and the energy T + V
-    /// at the start (the latter from the frames the first stage computes anyway). The
-    /// adaptive integrator also writes [q; q̇] at the `outputs` times (from the step start) into
-    /// `dense`.
+    /// at the start. The adaptive integrator also writes [q; q̇] at the `outputs` times (from the
+    /// step start) into `dense`.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn step(
+        &mut self,
+        q: &mut [f64],
+        qd: &mut [f64],
+        tau: &[f64],
+        dt: f64,
+        integrator: Integrator,
+        outputs: &[f64],
+        dense: &mut [f64],
+    ) -> Result<(&[f64], f64)> {
+        self.sample(q, qd)?;
+        self.advance(q, qd, tau, dt, integrator, outputs, dense)
+    }
+
+    /// [`Plant::step`] from the terms of the last [`Plant::sample`], which was of this (q, q̇).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn advance(
         &mut self,
         q: &mut [f64],
         qd: &mut [f64],
@@ -284,7 +323,7 @@ impl<'a> Plant<'a> {
             stage_qd,
             state,
             adaptive,
-            start_energy,
+            ..
         } = self;
         held_tau.copy_from_slice(tau);
         if *drives != Drives::Off {
@@ -293,21 +332,21 @@ impl<'a> Plant<'a> {
             }
         }
         let tau = &held_tau[..];
+        check_vector("tau", tau, q.len())?;
+        accelerate(model, data, qd, tau, *drives, &mut a[0])?;
         let n = q.len();
         match integrator {
             Integrator::SemiImplicitEuler => {
-                forward_dynamics_with(model, data, q, qd, tau, *drives, &mut a[0])?;
-                *start_energy = energy_on_frames(model, data, qd);
                 for i in 0..n {
                     qd[i] += dt * a[0][i];
                     q[i] += dt * qd[i];
                 }
             }
             Integrator::DormandPrince { rtol, atol } => {
-                let (kinetic, potential) = energy(model, data, q, qd)?;
-                *start_energy = kinetic + potential;
                 state[..n].copy_from_slice(q);
                 state[n..].copy_from_slice(qd);
+                adaptive.start[..n].copy_from_slice(qd);
+                adaptive.start[n..].copy_from_slice(&a[0]);
                 let derivative = |_t: f64, x: &[f64], dx: &mut [f64]| {
                     dx[..n].copy_from_slice(&x[n..]);
                     forward_dynamics_with(model, data, &x[..n], &x[n..], tau, *drives, &mut dx[n..])
@@ -315,12 +354,9 @@ impl<'a> Plant<'a> {
                 adaptive.advance(derivative, 0.0, state, dt, rtol, atol, outputs, dense)?;
                 q.copy_from_slice(&state[..n]);
                 qd.copy_from_slice(&state[n..]);
-                a[0].copy_from_slice(&adaptive.start[n..]);
             }
             Integrator::Rk4 => {
                 stage_qd[0].copy_from_slice(qd);
-                forward_dynamics_with(model, data, q, qd, tau, *drives, &mut a[0])?;
-                *start_energy = energy_on_frames(model, data, qd);
                 for (s, h) in [(1, 0.5 * dt), (2, 0.5 * dt), (3, dt)] {
                     for i in 0..n {
                         stage_q[i] = q[i] + h * stage_qd[s - 1][i];

@@ -52,27 +52,53 @@ pub fn forward_dynamics_with(
     qdd: &mut [f64],
 ) -> Result<()> {
     let n = model.dof();
-    check_vector("qd", qd, n)?;
     check_vector("tau", tau, n)?;
     check_len("qdd", qdd, n)?;
+    rigid_terms(model, data, q, qd, qdd)?;
+    accelerate(model, data, qd, tau, drives, qdd)
+}
+
+/// The terms of the rigid arm at (q, q̇) that do not depend on τ: M(q) into `data.mass` and the
+/// bias C(q, q̇)q̇ + g(q) into `bias` (`qd` and `bias` of length n).
+pub(crate) fn rigid_terms(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &[f64],
+    qd: &[f64],
+    bias: &mut [f64],
+) -> Result<()> {
+    let n = model.dof();
+    check_vector("qd", qd, n)?;
     check_vector("q", q, n)?;
     update_dynamics_frames(model, data, q);
-    // The bias C q̇ + g from one Newton–Euler pass with q̈ = 0. Its backward pass shares the loop of
-    // the mass matrix: the two are independent, so the processor overlaps them.
+    // The bias from one Newton–Euler pass with q̈ = 0. Its backward pass shares the loop of the
+    // mass matrix: the two are independent, so the processor overlaps them.
     let zeros = std::mem::take(&mut data.zeros);
     forward_pass(model, data, qd, &zeros);
     data.zeros = zeros;
     let mut m = std::mem::take(&mut data.mass);
     let mut total = (Vector3::zeros(), Vector3::zeros());
     crba(model, data, &mut m, |data, i| {
-        qdd[i] = backward_step(data, i, &mut total)
+        bias[i] = backward_step(data, i, &mut total)
     });
-    if drives != Drives::Off {
-        actuator::add_reflected_inertia(model, &mut m);
-    }
-    let factored = ldl(&mut m);
     data.mass = m;
-    factored?;
+    Ok(())
+}
+
+/// q̈ for torques `tau` from the [`rigid_terms`] at (q, q̇), with `bias` in `qdd` on entry;
+/// factors `data.mass` in place.
+pub(crate) fn accelerate(
+    model: &ArmModel,
+    data: &mut ArmData,
+    qd: &[f64],
+    tau: &[f64],
+    drives: Drives,
+    qdd: &mut [f64],
+) -> Result<()> {
+    if drives != Drives::Off {
+        actuator::add_reflected_inertia(model, &mut data.mass);
+    }
+    ldl(&mut data.mass)?;
     for (a, t) in qdd.iter_mut().zip(tau) {
         *a = t - *a;
     }
