@@ -68,13 +68,21 @@ pub(crate) fn update_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
 /// Recompute the frames from link `start` on, keeping frames 0..=start from the last call (whose
 /// joints before `start` must equal those of `q`).
 pub(crate) fn update_frames_from(model: &ArmModel, data: &mut ArmData, q: &[f64], start: usize) {
-    data.tool = chain::<true>(model, data, q, start);
+    data.tool = chain::<true>(model, data, q, start) * model.tool_pose();
 }
 
-/// The product base·A₁⋯Aₙ·tool from link `start` on (from the base when `start` is 0), storing
-/// every joint and link frame in `data` when `STORE`; returns the tool pose. The joint angles'
+/// The joint and link frames of [`update_frames`] without the tool pose, which the dynamics never
+/// read (it is left stale).
+pub(crate) fn update_link_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
+    chain::<true>(model, data, q, 0);
+}
+
+/// The product base·A₁⋯Aₙ from link `start` on (from the base when `start` is 0), storing every
+/// joint and link frame in `data` when `STORE`; returns frame n. The joint angles'
 /// sines and cosines are taken first, apart from the chain of products, so the processor
-/// overlaps them.
+/// overlaps them. Inlined into each caller: called from two, it was not, and the dynamics'
+/// frames took 5 % longer.
+#[inline(always)]
 fn chain<const STORE: bool>(model: &ArmModel, data: &mut ArmData, q: &[f64], start: usize) -> Pose {
     let links = model.compiled();
     for ((sc, link), &qi) in data.sincos[start..]
@@ -106,12 +114,12 @@ fn chain<const STORE: bool>(model: &ArmModel, data: &mut ArmData, q: &[f64], sta
             data.frames[i + 1] = t;
         }
     }
-    t * model.tool_pose()
+    t
 }
 
 /// World pose of the tool for a `q` of the right length (unchecked), as a [`Pose`].
 pub(crate) fn forward_kinematics_pose(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Pose {
-    chain::<false>(model, data, q, 0)
+    chain::<false>(model, data, q, 0) * model.tool_pose()
 }
 
 /// World pose of the tool, base·⁰Tₙ·tool, as a homogeneous transform. `q` has one value per joint.

@@ -23,14 +23,14 @@ pub use rnea::{gravity_torque, inverse_dynamics};
 use nalgebra::{Matrix3, Vector3, Vector6};
 
 use super::data::ArmData;
-use super::kinematics::update_frames;
+use super::kinematics::update_link_frames;
 use super::model::ArmModel;
 
-/// Forward kinematics for the dynamics: every frame, then each joint's spatial axis and each
-/// link's world-frame mass, centre of mass and inertia about it, computed once for all the passes
-/// that follow.
+/// Forward kinematics for the dynamics: every frame but the tool's, then each joint's spatial axis
+/// and each link's world-frame mass, centre of mass and inertia about it, computed once for all
+/// the passes that follow.
 pub(crate) fn update_dynamics_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
-    update_frames(model, data, q);
+    update_link_frames(model, data, q);
     for (i, link) in model.links().iter().enumerate() {
         data.axes[i] = crba::joint_axis(model, data, i);
         let inertial = &link.inertial;
