@@ -148,16 +148,12 @@ fn ldl(m: &mut [f64]) -> Result<()> {
 
 /// Solve L·D·Lᵀ·x = b in place, for the factors of [`ldl`].
 fn ldl_solve(f: &[f64], b: &mut [f64]) {
+    // Sums in locals: through b[i] each term would wait on the store of the last.
     let n = b.len();
     for i in 0..n {
-        for p in 0..i {
-            b[i] -= f[i * n + p] * b[p];
-        }
+        b[i] = (0..i).fold(b[i], |t, p| t - f[i * n + p] * b[p]);
     }
     for i in (0..n).rev() {
-        b[i] *= f[i * n + i];
-        for p in i + 1..n {
-            b[i] -= f[p * n + i] * b[p];
-        }
+        b[i] = (i + 1..n).fold(b[i] * f[i * n + i], |t, p| t - f[p * n + i] * b[p]);
     }
 }
