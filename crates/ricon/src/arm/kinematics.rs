@@ -68,30 +68,74 @@ pub(crate) fn update_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
 /// Recompute the frames from link `start` on, keeping frames 0..=start from the last call (whose
 /// joints before `start` must equal those of `q`).
 pub(crate) fn update_frames_from(model: &ArmModel, data: &mut ArmData, q: &[f64], start: usize) {
+    take_sincos(model, data, q, start);
     data.tool = chain::<true>(model, data, q, start) * model.tool_pose();
 }
 
-/// The joint and link frames of [`update_frames`] without the tool pose, which the dynamics never
-/// read (it is left stale).
-pub(crate) fn update_link_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
+/// The joint and link frames of [`update_frames`] from the sines and cosines already in
+/// `data.sincos` for `q`, without the tool pose, which the dynamics never read (it is left stale).
+pub(crate) fn update_link_frames_on_sincos(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
     chain::<true>(model, data, q, 0);
 }
 
-/// The product base·A₁⋯Aₙ from link `start` on (from the base when `start` is 0), storing every
-/// joint and link frame in `data` when `STORE`; returns frame n. The joint angles'
-/// sines and cosines are taken first, apart from the chain of products, so the processor
-/// overlaps them. Inlined into each caller: called from two, it was not, and the dynamics'
-/// frames took 5 % longer.
-#[inline(always)]
-fn chain<const STORE: bool>(model: &ArmModel, data: &mut ArmData, q: &[f64], start: usize) -> Pose {
-    let links = model.compiled();
+/// The sines and cosines of the joint angles q + offset from link `start` on into `data.sincos`,
+/// taken apart from the chain of products so the processor overlaps them.
+pub(crate) fn take_sincos(model: &ArmModel, data: &mut ArmData, q: &[f64], start: usize) {
     for ((sc, link), &qi) in data.sincos[start..]
         .iter_mut()
-        .zip(&links[start..])
+        .zip(&model.compiled()[start..])
         .zip(&q[start..])
     {
         *sc = (qi + link.offset).sin_cos();
     }
+}
+
+/// Taylor coefficients of sin(δ)/δ and cos δ in powers of δ².
+const SIN_SERIES: [f64; 4] = [1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0];
+const COS_SERIES: [f64; 5] = [1.0, -1.0 / 2.0, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0];
+
+/// Σ cₖ·xᵏ by Horner's rule.
+fn series(x: f64, c: &[f64]) -> f64 {
+    c.iter().rev().fold(0.0, |sum, ck| sum * x + ck)
+}
+
+/// The sines and cosines of [`take_sincos`] for `q` from `near`, those of a nearby `from`, by
+/// angle addition over the step δ = q − from: within |δ| ≤ 1/32 the Taylor series of sin δ to δ⁷
+/// and of cos δ to δ⁸ are exact to round-off, and cost a fraction of a sine and cosine. A joint
+/// that moved further takes its own. For the stages of an integrator step, which stay close to
+/// its start.
+pub(crate) fn shift_sincos(
+    model: &ArmModel,
+    data: &mut ArmData,
+    from: &[f64],
+    near: &[(f64, f64)],
+    q: &[f64],
+) {
+    for (((sc, link), (&qi, &fi)), &(s, c)) in data
+        .sincos
+        .iter_mut()
+        .zip(model.compiled())
+        .zip(q.iter().zip(from))
+        .zip(near)
+    {
+        let d = qi - fi;
+        *sc = if d.abs() <= 1.0 / 32.0 {
+            let d2 = d * d;
+            let (sin_d, cos_d) = (d * series(d2, &SIN_SERIES), series(d2, &COS_SERIES));
+            (s * cos_d + c * sin_d, c * cos_d - s * sin_d)
+        } else {
+            (qi + link.offset).sin_cos()
+        };
+    }
+}
+
+/// The product base·A₁⋯Aₙ from link `start` on (from the base when `start` is 0) on the sines and
+/// cosines in `data.sincos`, storing every joint and link frame in `data` when `STORE`; returns
+/// frame n. Inlined into each caller: called from two, it was not, and the dynamics' frames took
+/// 5 % longer.
+#[inline(always)]
+fn chain<const STORE: bool>(model: &ArmModel, data: &mut ArmData, q: &[f64], start: usize) -> Pose {
+    let links = model.compiled();
     let mut t = if start == 0 {
         *model.base_pose()
     } else {
@@ -119,6 +163,7 @@ fn chain<const STORE: bool>(model: &ArmModel, data: &mut ArmData, q: &[f64], sta
 
 /// World pose of the tool for a `q` of the right length (unchecked), as a [`Pose`].
 pub(crate) fn forward_kinematics_pose(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Pose {
+    take_sincos(model, data, q, 0);
     chain::<false>(model, data, q, 0) * model.tool_pose()
 }
 
@@ -152,4 +197,36 @@ pub fn link_frames(
         *o = f.to_homogeneous();
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::arm::models::puma560;
+
+    #[test]
+    fn shifted_sines_and_cosines_match_those_taken() {
+        let puma = puma560();
+        let mut data = ArmData::new(&puma);
+        let from = [0.3, -1.2, 2.9, -0.05, 1.7, -3.1];
+        take_sincos(&puma, &mut data, &from, 0);
+        let near = data.sincos.clone();
+        // Steps within the series' range, at its edge, and beyond it.
+        for step in [1e-6, 1e-3, 1.0 / 32.0, 0.04, 0.5] {
+            let q: Vec<f64> = from
+                .iter()
+                .enumerate()
+                .map(|(i, f)| f + step * [1.0, -1.0][i % 2])
+                .collect();
+            shift_sincos(&puma, &mut data, &from, &near, &q);
+            let shifted = data.sincos.clone();
+            take_sincos(&puma, &mut data, &q, 0);
+            for (a, b) in shifted.iter().zip(&data.sincos) {
+                assert!(
+                    (a.0 - b.0).abs() < 1e-15 && (a.1 - b.1).abs() < 1e-15,
+                    "step {step}: {a:?} vs {b:?}"
+                );
+            }
+        }
+    }
 }

@@ -22,6 +22,7 @@ use crate::arm::dynamics::actuator::coulomb_torque;
 use crate::arm::dynamics::energy::energy_on_frames;
 use crate::arm::dynamics::forward::{accelerate, rigid_terms};
 use crate::arm::dynamics::{forward_dynamics_with, Drives};
+use crate::arm::kinematics::{shift_sincos, take_sincos};
 use crate::arm::{ArmData, ArmModel};
 use crate::control::{ArmController, PlantTerms, Setpoint};
 use crate::error::{check_len, check_vector, Error, Result};
@@ -239,8 +240,10 @@ pub(crate) struct Plant<'a> {
     /// Coulomb friction of the step's initial speed is held in `held_tau` with the torque.
     drives: Drives,
     held_tau: Vec<f64>,
-    /// Stage accelerations a₁..a₄ and stage states (q, q̇) of RK4.
+    /// Stage accelerations a₁..a₄ and stage states (q, q̇) of RK4, and the sines and cosines of
+    /// the joint angles at the step start, from which the stages' follow by angle addition.
     a: [Vec<f64>; 4],
+    start_sincos: Vec<(f64, f64)>,
     stage_q: Vec<f64>,
     stage_qd: [Vec<f64>; 4],
     /// The state [q; q̇] and the adaptive integrator.
@@ -264,6 +267,7 @@ impl<'a> Plant<'a> {
             },
             held_tau: z(),
             a: [z(), z(), z(), z()],
+            start_sincos: vec![(0.0, 1.0); n],
             stage_q: z(),
             stage_qd: [z(), z(), z(), z()],
             state: vec![0.0; 2 * n],
@@ -275,6 +279,8 @@ impl<'a> Plant<'a> {
     /// The rigid-arm terms at the state (q, q̇) a step starts from, kept for the step's first
     /// stage, and the energy T + V there (from the same frames).
     pub(crate) fn sample(&mut self, q: &[f64], qd: &[f64]) -> Result<PlantTerms<'_>> {
+        take_sincos(self.model, &mut self.data, q, 0);
+        self.start_sincos.copy_from_slice(&self.data.sincos);
         rigid_terms(self.model, &mut self.data, q, qd, &mut self.a[0])?;
         self.start_energy = energy_on_frames(self.model, &self.data, qd);
         Ok(PlantTerms {
@@ -319,6 +325,7 @@ impl<'a> Plant<'a> {
             drives,
             held_tau,
             a,
+            start_sincos,
             stage_q,
             stage_qd,
             state,
@@ -363,15 +370,9 @@ impl<'a> Plant<'a> {
                         stage_qd[s][i] = qd[i] + h * a[s - 1][i];
                     }
                     let (_, rest) = a.split_at_mut(s);
-                    forward_dynamics_with(
-                        model,
-                        data,
-                        stage_q,
-                        &stage_qd[s],
-                        tau,
-                        *drives,
-                        &mut rest[0],
-                    )?;
+                    shift_sincos(model, data, q, start_sincos, stage_q);
+                    rigid_terms(model, data, stage_q, &stage_qd[s], &mut rest[0])?;
+                    accelerate(model, data, &stage_qd[s], tau, *drives, &mut rest[0])?;
                 }
                 for i in 0..n {
                     q[i] += dt / 6.0

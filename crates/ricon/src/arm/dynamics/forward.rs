@@ -8,8 +8,9 @@ use nalgebra::Vector3;
 use super::actuator;
 use super::crba::crba;
 use super::rnea::{backward_step, forward_pass};
-use super::update_dynamics_frames;
+use super::update_dynamics_frames_on_sincos;
 use crate::arm::data::ArmData;
+use crate::arm::kinematics::take_sincos;
 use crate::arm::model::ArmModel;
 use crate::error::{check_len, check_vector, Error, Result};
 
@@ -54,12 +55,14 @@ pub fn forward_dynamics_with(
     let n = model.dof();
     check_vector("tau", tau, n)?;
     check_len("qdd", qdd, n)?;
+    take_sincos(model, data, q, 0);
     rigid_terms(model, data, q, qd, qdd)?;
     accelerate(model, data, qd, tau, drives, qdd)
 }
 
 /// The terms of the rigid arm at (q, q̇) that do not depend on τ: M(q) into `data.mass` and the
-/// bias C(q, q̇)q̇ + g(q) into `bias` (`qd` and `bias` of length n).
+/// bias C(q, q̇)q̇ + g(q) into `bias` (`qd` and `bias` of length n), on the sines and cosines of
+/// q already in `data.sincos`.
 pub(crate) fn rigid_terms(
     model: &ArmModel,
     data: &mut ArmData,
@@ -70,7 +73,7 @@ pub(crate) fn rigid_terms(
     let n = model.dof();
     check_vector("qd", qd, n)?;
     check_vector("q", q, n)?;
-    update_dynamics_frames(model, data, q);
+    update_dynamics_frames_on_sincos(model, data, q);
     // The bias from one Newton–Euler pass with q̈ = 0. Its backward pass shares the loop of the
     // mass matrix: the two are independent, so the processor overlaps them.
     let zeros = std::mem::take(&mut data.zeros);

@@ -23,14 +23,20 @@ pub use rnea::{gravity_torque, inverse_dynamics};
 use nalgebra::{Matrix3, Vector3, Vector6};
 
 use super::data::ArmData;
-use super::kinematics::update_link_frames;
+use super::kinematics::{take_sincos, update_link_frames_on_sincos};
 use super::model::ArmModel;
 
 /// Forward kinematics for the dynamics: every frame but the tool's, then each joint's spatial axis
 /// and each link's world-frame mass, centre of mass and inertia about it, computed once for all
 /// the passes that follow.
 pub(crate) fn update_dynamics_frames(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
-    update_link_frames(model, data, q);
+    take_sincos(model, data, q, 0);
+    update_dynamics_frames_on_sincos(model, data, q);
+}
+
+/// [`update_dynamics_frames`] from the sines and cosines already in `data.sincos` for `q`.
+pub(crate) fn update_dynamics_frames_on_sincos(model: &ArmModel, data: &mut ArmData, q: &[f64]) {
+    update_link_frames_on_sincos(model, data, q);
     for (i, link) in model.links().iter().enumerate() {
         data.axes[i] = crba::joint_axis(model, data, i);
         let inertial = &link.inertial;
