@@ -49,7 +49,13 @@ pub(crate) fn update_dynamics_frames_on_sincos(model: &ArmModel, data: &mut ArmD
 
 /// R·I·Rᵀ for a symmetric I: the six entries on and above the diagonal, mirrored.
 fn rotate_symmetric(r: &Matrix3<f64>, inertia: &Matrix3<f64>) -> Matrix3<f64> {
-    let a = r * inertia;
+    // With principal axes along the link frame's, the usual case, R·I only scales R's columns.
+    let a = if inertia[(0, 1)] == 0.0 && inertia[(0, 2)] == 0.0 && inertia[(1, 2)] == 0.0 {
+        let d = inertia.diagonal();
+        Matrix3::from_columns(&[r.column(0) * d.x, r.column(1) * d.y, r.column(2) * d.z])
+    } else {
+        r * inertia
+    };
     let e = |i: usize, j: usize| a.row(i).dot(&r.row(j));
     let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
     Matrix3::new(e(0, 0), xy, xz, xy, e(1, 1), yz, xz, yz, e(2, 2))
@@ -64,4 +70,23 @@ pub(crate) fn split_axis(s: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
 /// [`update_dynamics_frames`].
 pub(crate) fn world_inertia(data: &ArmData, i: usize) -> (f64, Vector3<f64>, Matrix3<f64>) {
     data.inertias[i]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Rotation3;
+
+    #[test]
+    fn rotated_inertia_is_r_i_rt_for_diagonal_and_full_tensors() {
+        let r = *Rotation3::from_euler_angles(0.3, -1.1, 2.4).matrix();
+        let diagonal = Matrix3::from_diagonal(&Vector3::new(0.7, 0.2, 1.3));
+        let full = diagonal + Matrix3::new(0.0, 0.1, -0.05, 0.1, 0.0, 0.02, -0.05, 0.02, 0.0);
+        for inertia in [diagonal, full] {
+            let err = (rotate_symmetric(&r, &inertia) - r * inertia * r.transpose())
+                .abs()
+                .max();
+            assert!(err < 1e-15, "{err:e}");
+        }
+    }
 }
