@@ -76,9 +76,7 @@ pub(crate) fn rigid_terms(
     update_dynamics_frames_on_sincos(model, data, q);
     // The bias from one Newton–Euler pass with q̈ = 0. Its backward pass shares the loop of the
     // mass matrix: the two are independent, so the processor overlaps them.
-    let zeros = std::mem::take(&mut data.zeros);
-    forward_pass(model, data, qd, &zeros);
-    data.zeros = zeros;
+    forward_pass(model, data, qd, None);
     let mut m = std::mem::take(&mut data.mass);
     let mut total = (Vector3::zeros(), Vector3::zeros());
     crba(model, data, &mut m, |data, i| {

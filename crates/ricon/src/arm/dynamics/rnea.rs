@@ -55,7 +55,7 @@ pub fn gravity_torque(
 
 /// The two passes on frames already computed for q.
 pub(crate) fn rnea(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: &[f64], tau: &mut [f64]) {
-    forward_pass(model, data, qd, qdd);
+    forward_pass(model, data, qd, Some(qdd));
     let mut total = (Vector3::zeros(), Vector3::zeros());
     for i in (0..model.dof()).rev() {
         tau[i] = backward_step(data, i, &mut total);
@@ -64,16 +64,21 @@ pub(crate) fn rnea(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: &[f64]
 
 /// The forward pass: each link's spatial velocity (ω, v₀) and acceleration (α, a₀) into `data`,
 /// v₀ and a₀ those of the link point at the world origin. Each joint adds s·q̇ and s·q̈ + (v × s)·q̇
-/// for its spatial axis s; no joint-kind cases, no lever arms to the frame origins.
-pub(crate) fn forward_pass(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: &[f64]) {
+/// for its spatial axis s; no joint-kind cases, no lever arms to the frame origins. `qdd` None
+/// stands for q̈ = 0 (the bias of forward dynamics), whose products it skips.
+pub(crate) fn forward_pass(model: &ArmModel, data: &mut ArmData, qd: &[f64], qdd: Option<&[f64]>) {
     let (mut omega, mut v0) = (Vector3::zeros(), Vector3::zeros());
     let (mut alpha, mut a0) = (Vector3::zeros(), -model.gravity);
     for i in 0..model.dof() {
         let (s_omega, s_v) = split_axis(&data.axes[i]);
         omega += s_omega * qd[i];
         v0 += s_v * qd[i];
-        alpha += s_omega * qdd[i] + omega.cross(&s_omega) * qd[i];
-        a0 += s_v * qdd[i] + (omega.cross(&s_v) + v0.cross(&s_omega)) * qd[i];
+        alpha += omega.cross(&s_omega) * qd[i];
+        a0 += (omega.cross(&s_v) + v0.cross(&s_omega)) * qd[i];
+        if let Some(qdd) = qdd {
+            alpha += s_omega * qdd[i];
+            a0 += s_v * qdd[i];
+        }
         data.omega[i] = omega;
         data.origin_velocity[i] = v0;
         data.alpha[i] = alpha;
