@@ -8,8 +8,9 @@ use nalgebra::Vector3;
 use super::actuator;
 use super::crba::crba;
 use super::rnea::{backward_step, forward_pass};
-use super::update_dynamics_frames;
+use super::update_dynamics_frames_on_sincos;
 use crate::arm::data::ArmData;
+use crate::arm::kinematics::take_sincos;
 use crate::arm::model::ArmModel;
 use crate::error::{check_len, check_vector, Error, Result};
 
@@ -52,27 +53,53 @@ pub fn forward_dynamics_with(
     qdd: &mut [f64],
 ) -> Result<()> {
     let n = model.dof();
-    check_vector("qd", qd, n)?;
     check_vector("tau", tau, n)?;
     check_len("qdd", qdd, n)?;
+    take_sincos(model, data, q, 0);
+    rigid_terms(model, data, q, qd, qdd)?;
+    accelerate(model, data, qd, tau, drives, qdd)
+}
+
+/// The terms of the rigid arm at (q, q̇) that do not depend on τ: M(q) into `data.mass` and the
+/// bias C(q, q̇)q̇ + g(q) into `bias` (`qd` and `bias` of length n), on the sines and cosines of
+/// q already in `data.sincos`.
+pub(crate) fn rigid_terms(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &[f64],
+    qd: &[f64],
+    bias: &mut [f64],
+) -> Result<()> {
+    let n = model.dof();
+    check_vector("qd", qd, n)?;
     check_vector("q", q, n)?;
-    update_dynamics_frames(model, data, q);
-    // The bias C q̇ + g from one Newton–Euler pass with q̈ = 0. Its backward pass shares the loop of
-    // the mass matrix: the two are independent, so the processor overlaps them.
-    let zeros = std::mem::take(&mut data.zeros);
-    forward_pass(model, data, qd, &zeros);
-    data.zeros = zeros;
+    update_dynamics_frames_on_sincos(model, data, q);
+    // The bias from one Newton–Euler pass with q̈ = 0. Its backward pass shares the loop of the
+    // mass matrix: the two are independent, so the processor overlaps them.
+    forward_pass(model, data, qd, None);
     let mut m = std::mem::take(&mut data.mass);
     let mut total = (Vector3::zeros(), Vector3::zeros());
     crba(model, data, &mut m, |data, i| {
-        qdd[i] = backward_step(data, i, &mut total)
+        bias[i] = backward_step(data, i, &mut total)
     });
-    if drives != Drives::Off {
-        actuator::add_reflected_inertia(model, &mut m);
-    }
-    let factored = ldl(&mut m);
     data.mass = m;
-    factored?;
+    Ok(())
+}
+
+/// q̈ for torques `tau` from the [`rigid_terms`] at (q, q̇), with `bias` in `qdd` on entry;
+/// factors `data.mass` in place.
+pub(crate) fn accelerate(
+    model: &ArmModel,
+    data: &mut ArmData,
+    qd: &[f64],
+    tau: &[f64],
+    drives: Drives,
+    qdd: &mut [f64],
+) -> Result<()> {
+    if drives != Drives::Off {
+        actuator::add_reflected_inertia(model, &mut data.mass);
+    }
+    ldl(&mut data.mass)?;
     for (a, t) in qdd.iter_mut().zip(tau) {
         *a = t - *a;
     }
@@ -122,16 +149,12 @@ fn ldl(m: &mut [f64]) -> Result<()> {
 
 /// Solve L·D·Lᵀ·x = b in place, for the factors of [`ldl`].
 fn ldl_solve(f: &[f64], b: &mut [f64]) {
+    // Sums in locals: through b[i] each term would wait on the store of the last.
     let n = b.len();
     for i in 0..n {
-        for p in 0..i {
-            b[i] -= f[i * n + p] * b[p];
-        }
+        b[i] = (0..i).fold(b[i], |t, p| t - f[i * n + p] * b[p]);
     }
     for i in (0..n).rev() {
-        b[i] *= f[i * n + i];
-        for p in i + 1..n {
-            b[i] -= f[p * n + i] * b[p];
-        }
+        b[i] = (i + 1..n).fold(b[i] * f[i * n + i], |t, p| t - f[p * n + i] * b[p]);
     }
 }
