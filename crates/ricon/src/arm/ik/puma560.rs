@@ -29,10 +29,13 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-// musl's inverse trigonometry (the libm crate): no rounding-mode save and restore around each
-// call, unlike glibc's, so the 17 atan2 of a pose overlap; a fifth faster here, within an ulp.
+// The few single inverse trigonometric calls use musl's (the libm crate), which does not save and
+// restore the rounding mode around each call as glibc's does; the sixteen atan2 of the four
+// arm-and-elbow solutions go four lanes at a time through `wide`'s branch-free atan2 (within two
+// ulp of libm's, and a third of its time on arguments as varied as these).
 use libm::{acos, asin, atan2};
 use nalgebra::{Complex, Matrix3, Matrix4, Vector3};
+use wide::f64x4;
 
 use crate::arm::data::ArmData;
 use crate::arm::kinematics::update_frames_from;
@@ -411,8 +414,10 @@ impl Puma560Ik {
 
     /// The task graph θ₁ → (θ₂, θ₃) → (θ₄, θ₅, θ₆) over every branch, or only `only`'s. Angles are
     /// carried as unit complex numbers e^{iθ} so each is composed by products, and only the
-    /// angles returned go through atan2. Every branch asked for is passed to `emit` once, solved
-    /// or failed, in no particular order, without residuals. Returns the target pose.
+    /// angles returned go through atan2: θ₂, θ₄, θ₅ and θ₆ of the four arm-and-elbow solutions
+    /// together, four lanes at a time, once their arguments are known. Every branch asked for is
+    /// passed to `emit` once, solved or failed, in no particular order, without residuals.
+    /// Returns the target pose.
     fn solve_branches(
         &self,
         t: &Matrix4<f64>,
@@ -443,6 +448,10 @@ impl Puma560Ik {
         let e_phi = unit(p.x, p.y);
         let phi = atan2(p.y, p.x);
         let e_beta = Complex::new(dims.a3 / dims.l3, dims.d4 / dims.l3);
+        // Per arm-and-elbow solution (index 2·right + down): θ₁, θ₃, whether the wrist is
+        // singular, and the atan2 arguments (y, x) of θ₂, θ₄, θ₅, θ₆; unsolved ones keep (0, 1).
+        let mut solved = [None; 4];
+        let (mut y, mut x) = ([[0.0; 4]; 4], [[1.0; 4]; 4]);
         for right in [false, true] {
             if !wanted(right, None) {
                 continue;
@@ -513,7 +522,6 @@ impl Puma560Ik {
                 // θ₂ = ∠(r, h) − ∠(a₂ + l₃e^{iγ}): the wrist direction less the forearm's lead.
                 let e2 =
                     e_shoulder * unit(dims.a2 + dims.l3 * e_gamma.re, dims.l3 * e_gamma.im).conj();
-                let theta2 = atan2(e2.im, e2.re);
                 let e23 = e2 * e_gamma * e_beta.conj();
                 let (c23, s23) = (e23.re, e23.im);
                 // R₀³ = Rz(θ₁)·Rx(90°)·Rz(θ₂ + θ₃)·Rx(−90°), written out.
@@ -529,15 +537,33 @@ impl Puma560Ik {
                     c23,
                 );
                 let m = r03.transpose() * r06;
-                let (wrist, singular) = wrist_angles(&m, options.theta4_ref + dims.offsets[3]);
-                for (flip, [t4, t5, t6]) in [(false, wrist), (true, flipped(wrist))] {
-                    let config = Config { right, up, flip };
-                    if only.is_some_and(|c| c != config) {
-                        continue;
-                    }
-                    let theta = [theta1, theta2, theta3, t4, t5, t6];
-                    emit(&self.finish(theta, config, singular, options));
+                let j = 2 * usize::from(right) + usize::from(!up);
+                let (wrist, singular) = wrist_arguments(&m, options.theta4_ref + dims.offsets[3]);
+                for (k, (yk, xk)) in [(e2.im, e2.re)].into_iter().chain(wrist).enumerate() {
+                    (y[k][j], x[k][j]) = (yk, xk);
                 }
+                solved[j] = Some((right, up, theta1, theta3, singular));
+            }
+        }
+        let [theta2, theta4, theta5, theta6] =
+            [0, 1, 2, 3].map(|k| <[f64; 4]>::from(f64x4::from(y[k]).atan2(f64x4::from(x[k]))));
+        for (j, slot) in solved.into_iter().enumerate() {
+            let Some((right, up, theta1, theta3, singular)) = slot else {
+                continue;
+            };
+            let t4 = if singular {
+                options.theta4_ref + dims.offsets[3]
+            } else {
+                theta4[j]
+            };
+            let wrist = [t4, theta5[j], theta6[j]];
+            for (flip, [t4, t5, t6]) in [(false, wrist), (true, flipped(wrist))] {
+                let config = Config { right, up, flip };
+                if only.is_some_and(|c| c != config) {
+                    continue;
+                }
+                let theta = [theta1, theta2[j], theta3, t4, t5, t6];
+                emit(&self.finish(theta, config, singular, options));
             }
         }
         Ok(target)
@@ -761,25 +787,24 @@ fn fail(emit: &mut impl FnMut(&IkSolution), which: impl Fn(&Config) -> bool, fai
     }
 }
 
-/// The no-flip wrist (θ₄, θ₅, θ₆) from R₃⁶ = Rz(θ₄)·Ry(−θ₅)·Rz(θ₆), and whether it is singular.
+/// The atan2 arguments (y, x) of the no-flip wrist (θ₄, θ₅, θ₆) from R₃⁶ = Rz(θ₄)·Ry(−θ₅)·Rz(θ₆),
+/// and whether it is singular.
 ///
-/// θ₄ = atan2(m₁₂, m₀₂) (so sin θ₅ ≤ 0), or `theta4_ref` when |sin θ₅| < 1e-12; θ₅ and θ₆ then
-/// follow from Rz(−θ₄)·R₃⁶ = Ry(−θ₅)·Rz(θ₆), consistent with the θ₄ chosen.
-fn wrist_angles(m: &Matrix3<f64>, theta4_ref: f64) -> ([f64; 3], bool) {
+/// θ₄ = atan2(m₁₂, m₀₂) (so sin θ₅ ≤ 0), replaced by `theta4_ref` when |sin θ₅| < 1e-12; θ₅ and
+/// θ₆ follow from Rz(−θ₄)·R₃⁶ = Ry(−θ₅)·Rz(θ₆), consistent with the θ₄ chosen.
+fn wrist_arguments(m: &Matrix3<f64>, theta4_ref: f64) -> ([(f64, f64); 3], bool) {
     let sin5 = (m[(0, 2)] * m[(0, 2)] + m[(1, 2)] * m[(1, 2)]).sqrt();
     let singular = sin5 < WRIST_SINGULAR;
-    let (theta4, (s4, c4)) = if singular {
-        (theta4_ref, theta4_ref.sin_cos())
+    let (s4, c4) = if singular {
+        theta4_ref.sin_cos()
     } else {
-        (
-            atan2(m[(1, 2)], m[(0, 2)]),
-            (m[(1, 2)] / sin5, m[(0, 2)] / sin5),
-        )
+        (m[(1, 2)] / sin5, m[(0, 2)] / sin5)
     };
     let n02 = c4 * m[(0, 2)] + s4 * m[(1, 2)];
     let n10 = -s4 * m[(0, 0)] + c4 * m[(1, 0)];
     let n11 = -s4 * m[(0, 1)] + c4 * m[(1, 1)];
-    ([theta4, atan2(-n02, m[(2, 2)]), atan2(n10, n11)], singular)
+    let theta4 = (m[(1, 2)], m[(0, 2)]);
+    ([theta4, (-n02, m[(2, 2)]), (n10, n11)], singular)
 }
 
 /// The flipped wrist: Rz(θ₄ + π)·Ry(θ₅)·Rz(θ₆ + π) is the same rotation as Rz(θ₄)·Ry(−θ₅)·Rz(θ₆).
