@@ -448,6 +448,7 @@ impl Puma560Ik {
         let e_phi = unit(p.x, p.y);
         let phi = atan2(p.y, p.x);
         let e_beta = Complex::new(dims.a3 / dims.l3, dims.d4 / dims.l3);
+        let theta4_ref = options.theta4_ref + dims.offsets[3];
         // Per arm-and-elbow solution (index 2·right + down): θ₁, θ₃, whether the wrist is
         // singular, and the atan2 arguments (y, x) of θ₂, θ₄, θ₅, θ₆; unsolved ones keep (0, 1).
         let mut solved = [None; 4];
@@ -538,7 +539,7 @@ impl Puma560Ik {
                 );
                 let m = r03.transpose() * r06;
                 let j = 2 * usize::from(right) + usize::from(!up);
-                let (wrist, singular) = wrist_arguments(&m, options.theta4_ref + dims.offsets[3]);
+                let (wrist, singular) = wrist_arguments(&m, theta4_ref);
                 for (k, (yk, xk)) in [(e2.im, e2.re)].into_iter().chain(wrist).enumerate() {
                     (y[k][j], x[k][j]) = (yk, xk);
                 }
@@ -551,11 +552,7 @@ impl Puma560Ik {
             let Some((right, up, theta1, theta3, singular)) = slot else {
                 continue;
             };
-            let t4 = if singular {
-                options.theta4_ref + dims.offsets[3]
-            } else {
-                theta4[j]
-            };
+            let t4 = if singular { theta4_ref } else { theta4[j] };
             let wrist = [t4, theta5[j], theta6[j]];
             for (flip, [t4, t5, t6]) in [(false, wrist), (true, flipped(wrist))] {
                 let config = Config { right, up, flip };
