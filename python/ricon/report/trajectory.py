@@ -4,7 +4,9 @@ ways, and a taught program played back in PTP, JI and CTP modes."""
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -24,7 +26,7 @@ J_MAX = np.array([30.0, 30.0, 30.0, 60.0, 60.0, 60.0])
 DEG = np.pi / 180
 
 
-def _peak_ratio(traj: tj.Trajectory) -> float:
+def peak_ratio(traj: tj.Trajectory) -> float:
     """The time stretch that makes ``traj`` just respect V_MAX and A_MAX (dense sampling)."""
     t = np.linspace(traj.start, traj.end, 4001)
     v = np.abs(traj.velocity(t)).max(axis=0) / V_MAX
@@ -32,27 +34,48 @@ def _peak_ratio(traj: tj.Trajectory) -> float:
     return float(max(v.max(), np.sqrt(a.max())))
 
 
-def schemes_section(ctx: Context) -> tuple[Section, list[str]]:
-    import matplotlib.pyplot as plt
-
+def pick_and_place_points() -> np.ndarray:
+    """Initial, lift-off, set-down and final joint points (4, 6) of the pick-and-place motion."""
     start = np.array([0.0, 45.0, 180.0, 0.0, 45.0, 0.0]) * DEG
     final = np.array([60.0, 20.0, 150.0, 30.0, 70.0, 110.0]) * DEG
     lift = np.array([0.0, -8.0, 6.0, 0.0, 0.0, 0.0]) * DEG  # up and away from the surface
-    points = np.stack([start, start + lift, final + lift, final])
+    return np.stack([start, start + lift, final + lift, final])
+
+
+@dataclass(frozen=True)
+class Schemes:
+    """The pick-and-place motion by 4-3-4, 3-5-3 and the scheduled spline, sampled for drawing."""
+
+    trajectories: dict[str, tj.Trajectory]
+    t: dict[str, np.ndarray]  # scheme -> (K,) s
+    samples: dict[str, tuple[np.ndarray, ...]]  # scheme -> position … jerk, each (K, 6)
+    binding: Any  # the scheduled spline's binding limit: kind, joint, time
+
+
+def experiment_schemes() -> Schemes:
+    points = pick_and_place_points()
     shape = np.array([1.0, 2.0, 1.0])
     schemes = {}
     for name, make in [("4-3-4", tj.four_three_four), ("3-5-3", tj.three_five_three)]:
         # Stretch the segment times until the fastest joint just meets its limits.
-        durations = shape * _peak_ratio(make(points, shape))
+        durations = shape * peak_ratio(make(points, shape))
         schemes[name] = make(points, durations)
     scheduled = tj.schedule(points, V_MAX, A_MAX, J_MAX)
     schemes["scheduled spline"] = scheduled.trajectory
+    t = {name: np.linspace(traj.start, traj.end, 2001) for name, traj in schemes.items()}
+    samples = {name: traj.sample(t[name]) for name, traj in schemes.items()}
+    return Schemes(schemes, t, samples, scheduled.binding)
+
+
+def figure_schemes(r: Schemes) -> Any:
+    import matplotlib.pyplot as plt
+
     fig, axes = plt.subplots(4, 3, figsize=(16, 11), sharex="col")
     labels = ("position (deg)", "velocity (deg/s)", "acceleration (deg/s²)", "jerk (deg/s³)")
     limits = (None, V_MAX, A_MAX, J_MAX)
-    for col, (name, traj) in enumerate(schemes.items()):
-        t = np.linspace(traj.start, traj.end, 2001)
-        for row, values in enumerate(traj.sample(t)):
+    for col, (name, traj) in enumerate(r.trajectories.items()):
+        t = r.t[name]
+        for row, values in enumerate(r.samples[name]):
             ax = axes[row, col]
             for j in range(6):
                 ax.plot(t, values[:, j] / DEG, color=f"C{j}", lw=1.2, label=f"joint {j + 1}")
@@ -69,7 +92,11 @@ def schemes_section(ctx: Context) -> tuple[Section, list[str]]:
         axes[0, col].set_title(f"{name}: {traj.duration:.2f} s", fontsize=10)
         axes[3, col].set_xlabel("time (s)")
     axes[0, 0].legend(fontsize=7, ncol=2)
-    b = scheduled.binding
+    return fig
+
+
+def schemes_section(r: Schemes, figure: str) -> tuple[Section, list[str]]:
+    b = r.binding
     text = (
         "<p>A pick-and-place motion of all six joints through initial, lift-off, set-down and "
         "final points (grey lines: knots). The 4-3-4 and 3-5-3 schemes are continuous in "
@@ -81,62 +108,96 @@ def schemes_section(ctx: Context) -> tuple[Section, list[str]]:
         f"acceleration and jerk limits, bound by the {b.kind} of joint {b.joint + 1} "
         f"at t = {b.time:.2f} s.</p>"
     )
-    d434, d353 = schemes["4-3-4"].duration, schemes["3-5-3"].duration
+    d = {name: traj.duration for name, traj in r.trajectories.items()}
     summary = [
-        f"pick and place within limits: 4-3-4 {d434:.2f} s, 3-5-3 {d353:.2f} s, scheduled "
-        f"spline {scheduled.trajectory.duration:.2f} s (bound by {b.kind}, joint {b.joint + 1})"
+        f"pick and place within limits: 4-3-4 {d['4-3-4']:.2f} s, 3-5-3 {d['3-5-3']:.2f} s, "
+        f"scheduled spline {d['scheduled spline']:.2f} s (bound by {b.kind}, joint {b.joint + 1})"
     ]
-    section = Section(
-        "Pick-and-place joint trajectories under limits",
-        text,
-        figure=ctx.save(fig, "trajectory_schemes.png"),
-    )
+    section = Section("Pick-and-place joint trajectories under limits", text, figure=figure)
     return section, summary
 
 
-def _deviation(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def deviation(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Distance of the points p (K, 3) from the segment a–b."""
     d = b - a
     s = np.clip((p - a) @ d / (d @ d), 0.0, 1.0)
     return np.linalg.norm(p - a - s[:, None] * d, axis=1)
 
 
-def line_section(ctx: Context, puma: ricon.ArmModel) -> tuple[Section, list[str]]:
-    import matplotlib.pyplot as plt
+def tf_translate(T: np.ndarray, d: list[float]) -> np.ndarray:
+    """T moved by d (world frame), orientation turned 30° about the world z axis."""
+    from ricon import transforms as tf
 
+    out = tf.rotz(np.pi / 6) @ T
+    out[:3, 3] = T[:3, 3] + np.asarray(d)
+    return out
+
+
+@dataclass(frozen=True)
+class LineRun:
+    """One way of executing the line: joints along the path parameter and the tool's distance."""
+
+    r: np.ndarray  # (K,) path parameter in [0, 1]
+    q: np.ndarray  # (K, 6) rad
+    position: np.ndarray  # (K, 3) m, tool origin by FK
+    deviation: np.ndarray  # (K,) m, distance of the tool from the segment
+    cost: str  # what it took: IK calls or knots, and wall time
+
+
+@dataclass(frozen=True)
+class Line:
+    """A Cartesian straight line by Paul's method, Taylor's at two tolerances and joint space."""
+
+    config: str  # the IK branch of the start configuration
+    a: np.ndarray  # (3,) m, start of the line
+    b: np.ndarray  # (3,) m, end of the line
+    runs: dict[str, LineRun]
+
+    @property
+    def length(self) -> float:
+        return float(np.linalg.norm(self.b - self.a))
+
+
+def experiment_line(puma: ricon.ArmModel) -> Line:
     q_start = np.array([-0.4, -0.5, 0.3, 0.2, 0.9, 0.1])
     T0 = puma.forward_kinematics(q_start)
     T1 = tf_translate(T0, [0.05, 0.45, -0.2])
     config = puma.inverse_kinematics_all(T0)
     label = next(s.config for s in config if np.allclose(s.q, q_start, atol=1e-9))
-    a, b = T0[:3, 3], T1[:3, 3]
     s = np.linspace(0.0, 1.0, 2001)
-    runs: dict[str, tuple[np.ndarray, np.ndarray, str]] = {}
+    joints: dict[str, tuple[np.ndarray, np.ndarray, str]] = {}
     start = time.perf_counter()
     path = tj.straight_line(T0, T1, 1.0, timing="linear")
     q_paul = tj.joint_path(puma, path, s, config=label)
     paul_ms = (time.perf_counter() - start) * 1e3
-    runs["Paul (IK every 0.5 ms)"] = (s, q_paul, f"{len(s)} IK, {paul_ms:.1f} ms")
+    joints["Paul (IK every 0.5 ms)"] = (s, q_paul, f"{len(s)} IK, {paul_ms:.1f} ms")
     for delta in (1e-3, 1e-4):
         start = time.perf_counter()
         tp = tj.taylor(puma, T0, T1, delta, config=label)
         ms = (time.perf_counter() - start) * 1e3
         q = np.stack([np.interp(s, tp.r, tp.q[:, j]) for j in range(6)], axis=1)
-        runs[f"Taylor, δ = {delta * 1e3:g} mm"] = (s, q, f"{len(tp.r)} knots, {ms:.2f} ms")
-    q0, q1 = q_paul[0], q_paul[-1]
-    joint = tj.quintic(q0, q1, 1.0)
-    runs["joint interpolation"] = (s, joint.position(s), "2 IK")
+        joints[f"Taylor, δ = {delta * 1e3:g} mm"] = (s, q, f"{len(tp.r)} knots, {ms:.2f} ms")
+    joint = tj.quintic(q_paul[0], q_paul[-1], 1.0)
+    joints["joint interpolation"] = (s, joint.position(s), "2 IK")
+    a, b = T0[:3, 3], T1[:3, 3]
+    runs = {}
+    for name, (r, q, cost) in joints.items():
+        p = puma.forward_kinematics(q)[:, :3, 3]
+        runs[name] = LineRun(r, q, p, deviation(p, a, b), cost)
+    return Line(label, a, b, runs)
+
+
+def figure_line(r: Line) -> Any:
+    import matplotlib.pyplot as plt
+
     fig = plt.figure(figsize=(16, 5.5))
     ax3 = fig.add_subplot(1, 2, 1, projection="3d")
     axd = fig.add_subplot(1, 2, 2)
-    rows = [["method", "cost", "largest deviation (mm)"]]
-    for i, (name, (r, q, cost)) in enumerate(runs.items()):
-        p = puma.forward_kinematics(q)[:, :3, 3]
-        dev = _deviation(p, a, b)
+    for i, (name, run) in enumerate(r.runs.items()):
+        p = run.position
         ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=f"C{i}", label=name)
-        axd.semilogy(r, dev * 1e3 + 1e-9, color=f"C{i}", label=name)
-        rows.append([name, cost, f"{dev.max() * 1e3:.4f}"])
-    ax3.plot(*np.stack([a, b]).T, "k--", lw=1.0, label="the line")
+        axd.semilogy(run.r, run.deviation * 1e3 + 1e-9, color=f"C{i}", label=name)
+    ax3.plot(*np.stack([r.a, r.b]).T, "k--", lw=1.0, label="the line")
     ax3.set_title("tool paths", fontsize=10)
     ax3.legend(fontsize=7)
     axd.set_title("distance of the tool from the line (mm)", fontsize=10)
@@ -144,10 +205,17 @@ def line_section(ctx: Context, puma: ricon.ArmModel) -> tuple[Section, list[str]
     axd.set_ylim(1e-7, 1e3)
     axd.grid(True, which="both", alpha=0.3)
     axd.legend(fontsize=8)
-    length = np.linalg.norm(b - a) * 1e3
+    return fig
+
+
+def line_section(r: Line, figure: str) -> tuple[Section, list[str]]:
+    rows = [["method", "cost", "largest deviation (mm)"]]
+    for name, run in r.runs.items():
+        rows.append([name, run.cost, f"{run.deviation.max() * 1e3:.4f}"])
+    length = r.length * 1e3
     text = (
         f"<p>A {length:.0f} mm straight line with a change of orientation, branch "
-        f"'{label}', executed three ways. Paul's drive transform solves the inverse kinematics "
+        f"'{r.config}', executed three ways. Paul's drive transform solves the inverse kinematics "
         "at every sample, so the tool stays on the line to round-off. Taylor's bounded-deviation "
         "path solves it only at knots placed by recursive midpoint tests, and moves the joints "
         "linearly between them: the tool stays within δ with a handful of knots. Interpolating "
@@ -162,23 +230,46 @@ def line_section(ctx: Context, puma: ricon.ArmModel) -> tuple[Section, list[str]
     section = Section(
         "A Cartesian straight line: Paul, Taylor and joint interpolation",
         text,
-        figure=ctx.save(fig, "trajectory_line.png"),
+        figure=figure,
         table=rows,
     )
     return section, summary
 
 
-def tf_translate(T: np.ndarray, d: list[float]) -> np.ndarray:
-    """T moved by d (world frame), orientation turned 30° about the world z axis."""
-    from ricon import transforms as tf
+@dataclass(frozen=True)
+class ModeRun:
+    """The taught points replayed in one mode, sampled for drawing."""
 
-    out = tf.rotz(np.pi / 6) @ T
-    out[:3, 3] = T[:3, 3] + np.asarray(d)
-    return out
+    duration: float  # s
+    t: np.ndarray  # (K,) s
+    q: np.ndarray  # (K, 6) rad
+    position: np.ndarray  # (K, 3) m, tool origin by FK
+
+    @property
+    def path_length(self) -> float:
+        """Length of the sampled tool path (m)."""
+        return float(np.sum(np.linalg.norm(np.diff(self.position, axis=0), axis=1)))
 
 
-def program_section(ctx: Context, puma: ricon.ArmModel) -> tuple[Section, list[str]]:
-    import matplotlib.pyplot as plt
+@dataclass(frozen=True)
+class ProgramPlayback:
+    """The taught program in PTP, JI and CTP modes, and the program as written under control."""
+
+    points: int  # points in the program
+    taught: np.ndarray  # (P, 4, 4), the taught Cartesian points in order
+    modes: dict[str, ModeRun]
+    played: tj.Trajectory  # the program as written (its own modes, speeds, dwells)
+    t: np.ndarray  # (K,) s, of the computed-torque run of ``played``
+    q: np.ndarray  # (K, 6) rad, the simulated joints
+    error: np.ndarray  # (K, 6) rad, reference minus simulated
+
+    @property
+    def worst_error(self) -> float:
+        return float(np.abs(self.error).max())
+
+
+def experiment_program(puma: ricon.ArmModel) -> ProgramPlayback:
+    from ricon import control, sim
 
     program = tj.Program.load(PROGRAM)
     played = program.play(puma)
@@ -190,53 +281,62 @@ def program_section(ctx: Context, puma: ricon.ArmModel) -> tuple[Section, list[s
     ji = tj.ji(q_points, V_MAX, A_MAX)
     legs = [tj.ji(q_points[i : i + 2], V_MAX, A_MAX).duration for i in range(len(poses) - 1)]
     ctp = tj.ctp(puma, q_points[0], poses[1:], legs, dt=0.01)
-    modes = {"PTP (race)": ptp, "JI (proportional)": ji, "CTP (straight lines)": ctp}
-    fig = plt.figure(figsize=(16, 9))
-    rows = [["mode", "duration (s)", "tool path length (m)"]]
-    for col, (name, traj) in enumerate(modes.items()):
+    modes = {}
+    named = {"PTP (race)": ptp, "JI (proportional)": ji, "CTP (straight lines)": ctp}
+    for name, traj in named.items():
         t = np.linspace(traj.start, traj.end, 1500)
         q = traj.position(t)
+        modes[name] = ModeRun(traj.duration, t, q, puma.forward_kinematics(q)[:, :3, 3])
+    res = sim.simulate(puma, control.ComputedTorque(puma, 400.0, 40.0), played, dt=1e-3)
+    return ProgramPlayback(len(program), poses, modes, played, res.t, res.q, res.error)
+
+
+def figure_program(r: ProgramPlayback) -> Any:
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(16, 9))
+    for col, (name, run) in enumerate(r.modes.items()):
         ax = fig.add_subplot(2, 3, col + 1)
         for j in range(6):
-            ax.plot(t, q[:, j] / DEG, color=f"C{j}", lw=1.1, label=f"joint {j + 1}")
+            ax.plot(run.t, run.q[:, j] / DEG, color=f"C{j}", lw=1.1, label=f"joint {j + 1}")
         ax.set_title(f"{name}: joints", fontsize=10)
         ax.set_xlabel("time (s)")
         ax.grid(True, alpha=0.3)
         if col == 0:
             ax.set_ylabel("deg")
             ax.legend(fontsize=7, ncol=2)
-        p = puma.forward_kinematics(q)[:, :3, 3]
+        p = run.position
         ax3 = fig.add_subplot(2, 3, col + 4, projection="3d")
         ax3.plot(p[:, 0], p[:, 1], p[:, 2], color="C3")
-        ax3.scatter(*poses[:, :3, 3].T, color="k", s=18)
+        ax3.scatter(*r.taught[:, :3, 3].T, color="k", s=18)
         ax3.set_title(f"{name}: tool path", fontsize=10)
-        length = np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1))
-        rows.append([name, f"{traj.duration:.2f}", f"{length:.3f}"])
     fig.subplots_adjust(hspace=0.35)
-    from ricon import control, sim
+    return fig
 
-    ct = control.ComputedTorque(puma, 400.0, 40.0)
-    res = sim.simulate(puma, ct, played, dt=1e-3)
-    err = np.abs(res.error).max()
+
+def program_section(r: ProgramPlayback, figure: str) -> tuple[Section, list[str]]:
+    rows = [["mode", "duration (s)", "tool path length (m)"]]
+    for name, run in r.modes.items():
+        rows.append([name, f"{run.duration:.2f}", f"{run.path_length:.3f}"])
     text = (
         f"<p>The taught points of <code>{PROGRAM.name}</code> (black) replayed in three modes, "
         "each move from rest to rest. PTP races every joint at its own limits, so joints finish "
         "at different times and the tool wanders; JI scales the joints to arrive together, a "
         "straight line in joint space; CTP computes intermediate points on straight Cartesian "
         "lines through the inverse kinematics, with the JI move times. The program as written "
-        f"(its own modes, speeds and dwells; {len(program)} points, {played.duration:.1f} s) "
+        f"(its own modes, speeds and dwells; {r.points} points, {r.played.duration:.1f} s) "
         "executes under computed torque in the simulator with a largest joint error of "
-        f"{err:.1e} rad.</p>"
+        f"{r.worst_error:.1e} rad.</p>"
     )
     summary = [
         "taught program: "
-        + ", ".join(f"{r[0]} {r[1]} s, tool path {r[2]} m" for r in rows[1:])
-        + f"; played program tracked to {err:.1e} rad"
+        + ", ".join(f"{row[0]} {row[1]} s, tool path {row[2]} m" for row in rows[1:])
+        + f"; played program tracked to {r.worst_error:.1e} rad"
     ]
     section = Section(
         "A taught program played back in PTP, JI and CTP modes",
         text,
-        figure=ctx.save(fig, "trajectory_program.png"),
+        figure=figure,
         table=rows,
     )
     return section, summary
@@ -244,7 +344,14 @@ def program_section(ctx: Context, puma: ricon.ArmModel) -> tuple[Section, list[s
 
 def build(ctx: Context) -> Chapter:
     puma = ricon.models.puma560()
-    schemes, s1 = schemes_section(ctx)
-    line, s2 = line_section(ctx, puma)
-    program, s3 = program_section(ctx, puma)
-    return Chapter(TITLE, [schemes, line, program], [*s1, *s2, *s3])
+    schemes = experiment_schemes()
+    s1_section, s1 = schemes_section(
+        schemes, ctx.save(figure_schemes(schemes), "trajectory_schemes.png")
+    )
+    line = experiment_line(puma)
+    s2_section, s2 = line_section(line, ctx.save(figure_line(line), "trajectory_line.png"))
+    program = experiment_program(puma)
+    s3_section, s3 = program_section(
+        program, ctx.save(figure_program(program), "trajectory_program.png")
+    )
+    return Chapter(TITLE, [s1_section, s2_section, s3_section], [*s1, *s2, *s3])
