@@ -57,3 +57,17 @@ def test_import_ricon_loads_no_plotting_library():
     code = "import sys, ricon; ricon.models.puma560(); print('matplotlib' in sys.modules)"
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert run.stdout.strip() == "False"
+
+
+def test_report_experiments_load_no_plotting_library():
+    code = (
+        "import sys, ricon\n"
+        "from ricon.report import arms, dynamics, kinematics, learning, mobile, mobile_control\n"
+        "from ricon.report import trajectory\n"
+        "kinematics.experiment_branches(ricon.models.puma560())\n"
+        "mobile.experiment_uranus()\n"
+        "trajectory.experiment_schemes()\n"
+        "print('matplotlib' in sys.modules)"
+    )
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert run.stdout.strip() == "False"
