@@ -1,7 +1,10 @@
 """The ``ricon demo`` report: a self-contained folder with ``index.html`` and PNG figures.
 
-Each chapter is a module with ``TITLE`` and ``build(ctx) -> Chapter``; later capabilities add
-chapters to :data:`CHAPTERS`.
+Each chapter is a module with ``TITLE``, ``STEPS`` (its figure count) and ``build(ctx) -> Chapter``.
+Every section in it is three functions apart: ``experiment_*()`` computes with the library and
+returns a frozen dataclass of the numbers and arrays the section reports (no plotting library, so
+tests and scripts can run it alone), ``figure_*(result)`` only draws it, and ``*_section(result,
+figure)`` writes its text, table and summary lines from the same result.
 """
 
 from __future__ import annotations

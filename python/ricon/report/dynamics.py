@@ -11,6 +11,8 @@ from typing import Any
 import numpy as np
 
 import ricon
+from ricon import control, sim
+from ricon import trajectory as tj
 from ricon.report import Chapter, Context, Section
 
 TITLE = "Dynamics and control of the PUMA 560"
@@ -187,16 +189,12 @@ class Tracking:
         }
 
 
-def tracking_reference(puma: ricon.ArmModel) -> Any:
+def tracking_reference(puma: ricon.ArmModel) -> tj.Trajectory:
     """The 2-s quintic joint trajectory from qz to qn that the controllers track."""
-    from ricon import trajectory
-
-    return trajectory.quintic(np.zeros(6), puma.qn, 2.0)
+    return tj.quintic(np.zeros(6), puma.qn, 2.0)
 
 
 def experiment_tracking(puma: ricon.ArmModel) -> Tracking:
-    from ricon import control, sim
-
     reference = tracking_reference(puma)
     wrong = puma.with_scaled_masses(1.2)
     controllers = {

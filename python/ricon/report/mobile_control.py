@@ -161,7 +161,9 @@ def figure_eight_section(r: FigureEight, figure: str) -> tuple[Section, list[str
 
 
 def last_axle(state: np.ndarray, hitches: list[float]) -> np.ndarray:
-    """The last trailer's axle midpoint from the state [x, y, θ₀ … θₙ] (tractor axle first)."""
+    """The last trailer's axle midpoint from the state [x, y, θ₀ … θₙ] (tractor axle first).
+
+    Re-derived here only until the bindings offer the trailer geometry's own last axle."""
     heads = state[3:]
     return state[:2] - np.array(
         [

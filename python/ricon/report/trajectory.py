@@ -11,7 +11,9 @@ from typing import Any
 import numpy as np
 
 import ricon
+from ricon import control, sim
 from ricon import trajectory as tj
+from ricon import transforms as tf
 from ricon.report import Chapter, Context, Section
 
 TITLE = "Trajectory planning for the PUMA 560"
@@ -49,7 +51,7 @@ class Schemes:
     trajectories: dict[str, tj.Trajectory]
     t: dict[str, np.ndarray]  # scheme -> (K,) s
     samples: dict[str, tuple[np.ndarray, ...]]  # scheme -> position … jerk, each (K, 6)
-    binding: Any  # the scheduled spline's binding limit: kind, joint, time
+    binding: tj.Binding  # the limit that binds the scheduled spline: kind, joint, time
 
 
 def experiment_schemes() -> Schemes:
@@ -126,8 +128,6 @@ def deviation(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def tf_translate(T: np.ndarray, d: list[float]) -> np.ndarray:
     """T moved by d (world frame), orientation turned 30° about the world z axis."""
-    from ricon import transforms as tf
-
     out = tf.rotz(np.pi / 6) @ T
     out[:3, 3] = T[:3, 3] + np.asarray(d)
     return out
@@ -269,8 +269,6 @@ class ProgramPlayback:
 
 
 def experiment_program(puma: ricon.ArmModel) -> ProgramPlayback:
-    from ricon import control, sim
-
     program = tj.Program.load(PROGRAM)
     played = program.play(puma)
     # The taught Cartesian points of the program, in order, replayed in each mode.
