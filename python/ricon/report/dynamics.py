@@ -18,6 +18,7 @@ from ricon.report import Chapter, Context, Section
 TITLE = "Dynamics and control of the PUMA 560"
 STEPS = 3
 GRID = 121
+#: PD gains of the PUMA's joints (N·m/rad, N·m·s/rad), shared with the learning chapter.
 KP = np.array([200.0, 400.0, 200.0, 2.0, 2.0, 0.2])
 KD = np.array([45.0, 80.0, 18.0, 0.15, 0.063, 0.006])
 

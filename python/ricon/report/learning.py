@@ -13,11 +13,10 @@ from ricon import control, learning, models
 from ricon import trajectory as tj
 from ricon.exceptions import LearningWarning
 from ricon.report import Chapter, Context, Section
+from ricon.report.dynamics import KD, KP
 
 TITLE = "Learning control of the PUMA 560"
 STEPS = 3
-KP = np.array([200.0, 400.0, 200.0, 2.0, 2.0, 0.2])
-KD = np.array([45.0, 80.0, 18.0, 0.15, 0.063, 0.006])
 TRIALS = 30
 #: Scales s of the inertia-shaped gain Ψ = s·M̂(q_d) on the PUMA, and the trials run with each.
 SCALES = (1.0, 0.5, 0.05, 2.1)
