@@ -5,13 +5,13 @@ use std::sync::{Arc, Mutex};
 use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use ricon::control::mobile::{
+use ricon::mobile::control::{
     self as mc, Backstepping, Car, PathFollower, SampledPath, SamsonLaw, TrailerController,
     UnicycleController,
 };
+use ricon::mobile::planning::OnAxleTrailers;
+use ricon::mobile::sim::{self as ms, MobileReference};
 use ricon::mobile::ReducedModel;
-use ricon::sim::mobile::{self as ms, MobileReference};
-use ricon::trajectory::mobile::OnAxleTrailers;
 
 use crate::convert::{input, vec_array};
 use crate::errors::{raise, IntoPy};
@@ -435,7 +435,7 @@ impl PyMobileRun {
 }
 
 impl PyMobileRun {
-    fn new(py: Python<'_>, r: ms::MobileSimResult) -> PyResult<Self> {
+    fn new(py: Python<'_>, r: ms::MobileRun) -> PyResult<Self> {
         let k = r.t.len();
         let width = r.state.len().checked_div(k).unwrap_or(0);
         let pairs = |v: Vec<f64>| {

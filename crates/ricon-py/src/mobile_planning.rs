@@ -4,7 +4,7 @@
 use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
 use pyo3::types::PyType;
-use ricon::trajectory::mobile::{
+use ricon::mobile::planning::{
     self as plan, ChainedForm, KinematicCar, OnAxleTrailers, SegmentPath, Steer, Unicycle,
 };
 

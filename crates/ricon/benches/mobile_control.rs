@@ -4,9 +4,9 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use ricon::control::mobile::*;
+use ricon::mobile::control::*;
+use ricon::mobile::sim::{simulate_unicycle, MobileReference};
 use ricon::mobile::DifferentialDriveDynamics;
-use ricon::sim::mobile::{simulate_unicycle, MobileReference};
 
 fn circle(steps: usize, dt: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let pose = (0..steps)

@@ -2,7 +2,7 @@
 //! conversion of a 3-trailer and polynomial steering of a 6-state chained system.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use ricon::trajectory::mobile::*;
+use ricon::mobile::planning::*;
 
 const START: [f64; 3] = [0.3, -0.2, 0.4];
 const GOAL: [f64; 3] = [3.1, 1.7, -0.9];

@@ -144,6 +144,32 @@ pub fn check_vector(arg: &'static str, values: &[f64], expected: usize) -> Resul
     check_finite(arg, values)
 }
 
+/// Check that a gain (or another scalar without a unit of its own) is finite and > 0.
+pub fn check_positive(arg: &'static str, value: f64) -> Result<()> {
+    positive_as(arg, value, "a finite value > 0")
+}
+
+/// Check that a length (m) is finite and > 0.
+pub fn check_distance(arg: &'static str, value: f64) -> Result<()> {
+    positive_as(arg, value, "a length > 0 m")
+}
+
+/// Check that a time step (s) is finite and > 0.
+pub fn check_time_step(arg: &'static str, value: f64) -> Result<()> {
+    positive_as(arg, value, "a finite time step > 0 s")
+}
+
+/// `value` finite (else `Error::NonFinite`) and > 0 (else `Error::InvalidArgument` saying
+/// `expected`).
+fn positive_as(arg: &'static str, value: f64, expected: &str) -> Result<()> {
+    check_vector(arg, &[value], 1)?;
+    if value > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(arg, expected, value.to_string()))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

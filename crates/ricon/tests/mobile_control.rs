@@ -7,10 +7,10 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use ricon::control::mobile::*;
+use ricon::mobile::control::*;
+use ricon::mobile::planning::{cubic_spiral, OnAxleTrailers};
+use ricon::mobile::sim::*;
 use ricon::mobile::{DifferentialDriveDynamics, TractorTrailer};
-use ricon::sim::mobile::*;
-use ricon::trajectory::mobile::{cubic_spiral, OnAxleTrailers};
 use ricon::Error;
 
 fn rng(seed: u64) -> ChaCha8Rng {

@@ -7,8 +7,8 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use ricon::mobile::planning::*;
 use ricon::mobile::TractorTrailer;
-use ricon::trajectory::mobile::*;
 use ricon::Error;
 
 fn rng(seed: u64) -> ChaCha8Rng {

@@ -5,9 +5,8 @@
 //! SᵀMS·ν̇ + Sᵀ(M·Ṡ·ν + V) = SᵀB·τ   (Sarkar, Yun & Kumar 1994; Fierro & Lewis 1997)
 //!
 //! so the constraint forces drop out. [`ReducedModel`] describes a robot by M, V, S, Ṡν and B;
-//! [`reduced_acceleration`] solves the reduced equation for ν̇ and [`simulate`] integrates
-//! (q̇ = Sν, ν̇) by RK4, with the kinetic energy ½νᵀSᵀMSν and the constraint residual ‖A q̇‖ of
-//! the discrete motion recorded for checking.
+//! [`reduced_acceleration`] solves the reduced equation for ν̇; [`super::sim::simulate`] integrates
+//! (q̇ = Sν, ν̇) by RK4.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -64,9 +63,10 @@ pub struct ReducedData {
     b: DMatrix<f64>,
     v: DVector<f64>,
     sdot: DVector<f64>,
-    qd: Vec<f64>,
+    /// q̇ = Sν of the last state passed to [`reduced_acceleration`].
+    pub(crate) qd: Vec<f64>,
     /// Kinetic energy ½q̇ᵀMq̇ of the last state passed to [`reduced_acceleration`].
-    energy: f64,
+    pub(crate) energy: f64,
 }
 
 impl ReducedData {
@@ -129,100 +129,6 @@ pub fn kinetic_energy(
     model.basis(q, &mut data.s);
     let qd = &data.s * DVector::from_column_slice(nu);
     0.5 * qd.dot(&(&data.m * &qd))
-}
-
-/// A run of [`simulate`]: K + 1 samples of q, ν, kinetic energy, and K constraint residuals of
-/// the discrete motion ‖A(q)(q_{k+1} − q_k)/dt‖.
-#[derive(Debug, Clone, PartialEq)]
-pub struct MobileRun {
-    pub q: Vec<f64>,
-    pub nu: Vec<f64>,
-    pub energy: Vec<f64>,
-    pub residual: Vec<f64>,
-}
-
-/// Integrate the reduced dynamics by RK4 with step `dt` from (q₀, ν₀) under the inputs `tau`
-/// (K rows of nτ, each held over one step).
-pub fn simulate(
-    model: &dyn ReducedModel,
-    q0: &[f64],
-    nu0: &[f64],
-    tau: &[f64],
-    dt: f64,
-) -> Result<MobileRun> {
-    let (nq, nn, nt) = model.sizes();
-    check_vector("q0", q0, nq)?;
-    check_vector("nu0", nu0, nn)?;
-    let steps = tau.len() / nt.max(1);
-    if tau.len() != steps * nt {
-        return Err(Error::Shape {
-            arg: "tau",
-            expected: format!("(K, {nt})"),
-            got: format!("{} values", tau.len()),
-        });
-    }
-    check_vector("tau", tau, steps * nt)?;
-    if !(dt > 0.0 && dt.is_finite()) {
-        return Err(Error::InvalidArgument {
-            arg: "dt",
-            expected: "a finite step > 0 s".into(),
-            got: dt.to_string(),
-        });
-    }
-    let mut data = ReducedData::new(model);
-    let mut run = MobileRun {
-        q: q0.to_vec(),
-        nu: nu0.to_vec(),
-        energy: Vec::with_capacity(steps + 1),
-        residual: Vec::with_capacity(steps),
-    };
-    let (mut q, mut nu) = (q0.to_vec(), nu0.to_vec());
-    let mut kq = [vec![0.0; nq], vec![0.0; nq], vec![0.0; nq], vec![0.0; nq]];
-    let mut kn = [vec![0.0; nn], vec![0.0; nn], vec![0.0; nn], vec![0.0; nn]];
-    let (mut qs, mut ns, mut before) = (vec![0.0; nq], vec![0.0; nn], vec![0.0; nq]);
-    for (k, u) in tau.chunks(nt.max(1)).enumerate() {
-        for stage in 0..4 {
-            qs.copy_from_slice(&q);
-            ns.copy_from_slice(&nu);
-            if stage > 0 {
-                let h = [0.5, 0.5, 1.0][stage - 1] * dt;
-                qs.iter_mut()
-                    .zip(&kq[stage - 1])
-                    .for_each(|(x, k)| *x += h * k);
-                ns.iter_mut()
-                    .zip(&kn[stage - 1])
-                    .for_each(|(x, k)| *x += h * k);
-            }
-            reduced_acceleration(model, &mut data, &qs, &ns, u, &mut kn[stage])?;
-            kq[stage].copy_from_slice(&data.qd);
-            if stage == 0 {
-                // The energy of the step's start state, from the M and S just computed.
-                run.energy.push(data.energy);
-            }
-        }
-        before.copy_from_slice(&q);
-        for i in 0..nq {
-            q[i] += dt / 6.0 * (kq[0][i] + 2.0 * kq[1][i] + 2.0 * kq[2][i] + kq[3][i]);
-        }
-        for i in 0..nn {
-            nu[i] += dt / 6.0 * (kn[0][i] + 2.0 * kn[1][i] + 2.0 * kn[2][i] + kn[3][i]);
-        }
-        if let Some(i) = q.iter().chain(&nu).position(|x| !x.is_finite()) {
-            return Err(Error::Diverged {
-                time: (k + 1) as f64 * dt,
-                detail: format!("state element {i} left the finite range"),
-            });
-        }
-        // The constraints on the step's secant, at its midpoint.
-        for i in 0..nq {
-            (qs[i], before[i]) = (0.5 * (q[i] + before[i]), (q[i] - before[i]) / dt);
-        }
-        run.residual.push(model.constraint_residual(&qs, &before));
-        run.q.extend_from_slice(&q);
-        run.nu.extend_from_slice(&nu);
-    }
-    run.energy.push(kinetic_energy(model, &mut data, &q, &nu));
-    Ok(run)
 }
 
 /// A differential drive whose centre of mass lies `com_offset` ahead of the axle (Fierro & Lewis

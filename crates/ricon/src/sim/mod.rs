@@ -14,7 +14,6 @@
 //! [`ArmController::step_with_plant`] rather than evaluating the same terms again.
 
 mod dormand_prince;
-pub mod mobile;
 
 use dormand_prince::DormandPrince;
 

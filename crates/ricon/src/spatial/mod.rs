@@ -5,12 +5,14 @@
 //! rotation matrices. Hot paths inside the crate use [`Pose`], the same rigid motion stored as a
 //! rotation matrix and a translation, which multiplies in 36 products instead of 64.
 
+pub mod angle;
 pub mod angle_axis;
 pub mod differential;
 pub mod euler;
 pub mod quaternion;
 pub mod transform;
 
+pub use angle::wrap;
 pub use angle_axis::{angle_axis, rot_axis, slerp};
 pub use differential::{delta_matrix, delta_to_frame, tr2delta, Differential};
 pub use euler::{euler_zyz, rpy, to_euler_zyz, to_rpy};

@@ -6,12 +6,10 @@
 //! 5-cubic pick-and-place schemes, cubic splines through via points, and time scheduling under
 //! velocity, acceleration and jerk limits.
 //!
-//! Mobile robots: chained forms and their steering, cubic spirals, Dubins and Reeds–Shepp paths
-//! ([`mobile`]).
+//! Mobile robots are planned in [`crate::mobile::planning`].
 
 mod cartesian;
 mod lspb;
-pub mod mobile;
 mod modes;
 mod pick_and_place;
 mod piecewise;

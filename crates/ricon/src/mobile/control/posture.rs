@@ -14,9 +14,9 @@
 //! sin α/α is evaluated by its series near α = 0. Once ρ is below `tolerance` the robot is at the
 //! goal and the commands are zero (α and β are undefined there).
 
-use super::{positive, sinc, RefPoint, UnicycleController};
-use crate::error::{check_vector, Result};
-use crate::trajectory::mobile::{invalid, wrap};
+use super::{sinc, RefPoint, UnicycleController};
+use crate::error::{check_positive, check_vector, invalid, Result};
+use crate::spatial::wrap;
 
 /// The polar-coordinate posture stabiliser with gains (k_ρ, k_α, k_β).
 #[derive(Debug, Clone, PartialEq)]
@@ -42,7 +42,7 @@ impl PolarPosture {
                 ));
             }
         }
-        positive("tolerance", tolerance)?;
+        check_positive("tolerance", tolerance)?;
         Ok(PolarPosture {
             k_rho,
             k_alpha,

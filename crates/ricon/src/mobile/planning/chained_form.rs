@@ -12,9 +12,9 @@
 
 use std::f64::consts::FRAC_PI_4;
 
-use super::{invalid, wrap};
-use crate::error::{check_len, check_vector, Error, Result};
+use crate::error::{check_distance, check_len, check_vector, invalid, Error, Result};
 use crate::mobile::TractorTrailer;
+use crate::spatial::wrap;
 
 /// A kinematic model with a (2, n) chained form: state and input maps both ways.
 ///
@@ -104,7 +104,7 @@ pub struct KinematicCar {
 impl KinematicCar {
     /// A car of wheelbase `wheelbase` (m, finite and > 0).
     pub fn new(wheelbase: f64) -> Result<Self> {
-        check_length("wheelbase", wheelbase)?;
+        check_distance("wheelbase", wheelbase)?;
         Ok(Self { wheelbase })
     }
 
@@ -195,7 +195,7 @@ impl OnAxleTrailers {
             ));
         }
         for &d in hitches {
-            check_length("hitches", d)?;
+            check_distance("hitches", d)?;
         }
         Ok(Self {
             hitches: hitches.to_vec(),
@@ -333,16 +333,6 @@ impl OnAxleTrailers {
         let mut d = [0.0; ORDERS];
         derivatives(&self.hitches, headings, n + 2, &mut d);
         Ok((per_v * headings[n].cos(), d[n + 2]))
-    }
-}
-
-/// A hitch or wheelbase: finite and > 0 m.
-fn check_length(arg: &'static str, d: f64) -> Result<()> {
-    check_vector(arg, &[d], 1)?;
-    if d > 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(arg, "a length > 0 m", format!("{d}")))
     }
 }
 

@@ -1,8 +1,8 @@
 //! Paths of circular arcs of one radius and straight lines, driven forwards or backwards: the
 //! result type of the Dubins and Reeds–Shepp planners.
 
-use super::{invalid, wrap};
-use crate::error::{check_finite, check_len, check_vector, Result};
+use crate::error::{check_finite, check_len, check_vector, invalid, Result};
+use crate::spatial::wrap;
 
 /// How a segment steers: a left (counter-clockwise) arc, a straight line or a right arc.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

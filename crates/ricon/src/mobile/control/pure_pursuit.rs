@@ -6,9 +6,9 @@
 //! tangent to the heading has curvature γ = 2 y_g / ℓ², steered by φ = atan(L γ). Near the path's
 //! end the goal is the end point (and ℓ its distance).
 
-use super::{check_follower_input, positive, Car, PathFollower, SampledPath};
-use crate::error::Result;
-use crate::trajectory::mobile::wrap;
+use super::{check_follower_input, Car, PathFollower, SampledPath};
+use crate::error::{check_positive, Result};
+use crate::spatial::wrap;
 
 /// Pure pursuit of `path` by `car` with a fixed look-ahead distance.
 #[derive(Debug, Clone, PartialEq)]
@@ -23,7 +23,7 @@ pub struct PurePursuit {
 impl PurePursuit {
     /// Look-ahead distance ℓ (m, finite and > 0).
     pub fn new(car: Car, path: SampledPath, lookahead: f64) -> Result<Self> {
-        positive("lookahead", lookahead)?;
+        check_positive("lookahead", lookahead)?;
         Ok(PurePursuit {
             car,
             path,

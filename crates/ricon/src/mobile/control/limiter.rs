@@ -6,8 +6,7 @@
 //! the previous output by at most a_max·dt and α_max·dt. The first command after a reset is
 //! only clipped.
 
-use super::positive;
-use crate::error::Result;
+use crate::error::{check_positive, Result};
 
 /// Bounds on |v|, |ω| and their changes per control period, with the previous output.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,7 +37,7 @@ impl Limiter {
             ("alpha_max", alpha_max),
             ("dt", dt),
         ] {
-            positive(arg, value)?;
+            check_positive(arg, value)?;
         }
         Ok(Limiter {
             v_max,

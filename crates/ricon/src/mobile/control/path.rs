@@ -3,8 +3,8 @@
 //! segments) by [`SampledPath::from_fn`], or from arrays. Arc length is the cumulative chord
 //! length; between samples heading and curvature are interpolated linearly.
 
-use crate::error::{check_vector, Error, Result};
-use crate::trajectory::mobile::{invalid, wrap};
+use crate::error::{check_positive, check_vector, invalid, Error, Result};
+use crate::spatial::wrap;
 
 /// The projection of a point on the path.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,7 +72,7 @@ impl SampledPath {
         samples: usize,
         f: impl Fn(f64) -> ([f64; 3], f64),
     ) -> Result<Self> {
-        super::positive("length", length)?;
+        check_positive("length", length)?;
         let mut poses = Vec::with_capacity(3 * samples);
         let mut curvatures = Vec::with_capacity(samples);
         for i in 0..samples {

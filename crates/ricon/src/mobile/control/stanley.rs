@@ -6,9 +6,9 @@
 //! the wheels with the path, the second steers the front axle back to it, k_s > 0 keeping the law
 //! finite at low speed. On a circle the kinematic car then settles with its front axle on the path.
 
-use super::{check_follower_input, positive, Car, PathFollower, SampledPath};
-use crate::error::{check_vector, Result};
-use crate::trajectory::mobile::{invalid, wrap};
+use super::{check_follower_input, Car, PathFollower, SampledPath};
+use crate::error::{check_positive, check_vector, invalid, Result};
+use crate::spatial::wrap;
 
 /// The Stanley law for `car` along `path` with cross-track gain k and softening speed k_s.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,7 +24,7 @@ pub struct Stanley {
 impl Stanley {
     /// Cross-track gain k (1/s, > 0) and softening speed k_s (m/s, ≥ 0; > 0 to start from rest).
     pub fn new(car: Car, path: SampledPath, gain: f64, softening: f64) -> Result<Self> {
-        positive("gain", gain)?;
+        check_positive("gain", gain)?;
         check_vector("softening", &[softening], 1)?;
         if softening < 0.0 {
             return Err(invalid(

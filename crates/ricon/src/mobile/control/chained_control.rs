@@ -32,9 +32,9 @@
 use nalgebra::DMatrix;
 
 use super::path::SampledPath;
-use super::positive;
-use crate::error::{check_vector, Error, Result};
-use crate::trajectory::mobile::{invalid, wrap, ChainedForm, OnAxleTrailers, MAX_TRAILERS};
+use crate::error::{check_positive, check_vector, invalid, Error, Result};
+use crate::mobile::planning::{ChainedForm, OnAxleTrailers, MAX_TRAILERS};
+use crate::spatial::wrap;
 
 /// A tractor–trailer controller: tractor inputs (v₀, ω₀) for the state [x, y, θ₀, θ₁ … θₙ].
 pub trait TrailerController: Send {
@@ -68,7 +68,7 @@ struct FrameChained {
 impl FrameChained {
     fn new(form: OnAxleTrailers, frame: [f64; 3], jackknife: f64) -> Result<Self> {
         check_vector("frame", &frame, 3)?;
-        positive("jackknife", jackknife)?;
+        check_positive("jackknife", jackknife)?;
         if jackknife > std::f64::consts::FRAC_PI_2 {
             return Err(invalid(
                 "jackknife",
@@ -146,8 +146,8 @@ impl ChainedPathFollower {
         rate: f64,
         jackknife: f64,
     ) -> Result<Self> {
-        positive("speed", speed)?;
-        positive("rate", rate)?;
+        check_positive("speed", speed)?;
+        check_positive("rate", rate)?;
         let order = form.trailers() + 2;
         let mut coefficients = [0.0; MAX_TRAILERS + 2];
         // Binomial coefficients of (s + λ)^order.
@@ -246,9 +246,9 @@ impl ChainedStabiliser {
         tolerance: f64,
         jackknife: f64,
     ) -> Result<Self> {
-        positive("k", k)?;
-        positive("rate", rate)?;
-        positive("tolerance", tolerance)?;
+        check_positive("k", k)?;
+        check_positive("rate", rate)?;
+        check_positive("tolerance", tolerance)?;
         let p = form.trailers() + 2;
         let feedback = sigma_feedback(p, k, rate)?;
         let mut gains = [0.0; MAX_TRAILERS + 2];

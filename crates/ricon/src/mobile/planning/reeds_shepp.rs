@@ -18,8 +18,8 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use super::segment_path::{normalized, Segment, SegmentPath, Steer, MAX_SEGMENTS};
-use super::wrap;
 use crate::error::Result;
+use crate::spatial::wrap;
 
 /// Tolerance of the sign conditions on segment lengths (units of the radius).
 const EPS: f64 = 1e-10;

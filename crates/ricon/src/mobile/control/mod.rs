@@ -8,7 +8,7 @@
 //! midpoint; the rear axle of a car) in the floor frame (m, rad); velocities (v, ω) in m/s, rad/s.
 //!
 //! ```
-//! use ricon::control::mobile::{Kanayama, RefPoint, UnicycleController};
+//! use ricon::mobile::control::{Kanayama, RefPoint, UnicycleController};
 //!
 //! let mut law = Kanayama::critically_damped(2.0, 4.0)?; // K_θ = 2√K_y = 4
 //! let reference = RefPoint::new([1.0, 0.0, 0.0], 1.0, 0.0);
@@ -39,8 +39,7 @@ pub use pure_pursuit::PurePursuit;
 pub use samson::{Samson, SamsonLaw};
 pub use stanley::Stanley;
 
-use crate::error::{check_vector, Result};
-use crate::trajectory::mobile::invalid;
+use crate::error::{check_positive, check_vector, invalid, Result};
 
 /// The reference at one instant: posture [x_r, y_r, θ_r], velocities (v_r, ω_r) and their rates
 /// (v̇_r, ω̇_r), the latter used only by the dynamic controller. A car's reference curvature is
@@ -128,8 +127,8 @@ pub struct Car {
 impl Car {
     /// A car of `wheelbase` (m, > 0) and steering limit `max_steer` (rad, in (0, π/2)).
     pub fn new(wheelbase: f64, max_steer: f64) -> Result<Self> {
-        positive("wheelbase", wheelbase)?;
-        positive("max_steer", max_steer)?;
+        check_positive("wheelbase", wheelbase)?;
+        check_positive("max_steer", max_steer)?;
         if max_steer >= std::f64::consts::FRAC_PI_2 {
             return Err(invalid(
                 "max_steer",
@@ -148,16 +147,6 @@ impl Car {
         (self.wheelbase * curvature)
             .atan()
             .clamp(-self.max_steer, self.max_steer)
-    }
-}
-
-/// A gain or length: finite and > 0.
-pub(crate) fn positive(arg: &'static str, value: f64) -> Result<()> {
-    check_vector(arg, &[value], 1)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(arg, "a finite value > 0", value.to_string()))
     }
 }
 

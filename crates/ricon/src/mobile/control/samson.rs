@@ -22,9 +22,9 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use super::{check_follower_input, positive, Car, PathFollower, PathPoint, SampledPath};
-use crate::error::{Error, Result};
-use crate::trajectory::mobile::wrap;
+use super::{check_follower_input, Car, PathFollower, PathPoint, SampledPath};
+use crate::error::{check_positive, Error, Result};
+use crate::spatial::wrap;
 
 /// Which of Samson's laws, with its gains k₂ (1/m²) and k₃ (1/m), each finite and > 0.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,8 +47,8 @@ impl Samson {
     /// Follow `path` with `car` by `law` (gains k₂, k₃ finite and > 0).
     pub fn new(car: Car, path: SampledPath, law: SamsonLaw) -> Result<Self> {
         let (SamsonLaw::Chained { k2, k3 } | SamsonLaw::Nonlinear { k2, k3 }) = law;
-        positive("k2", k2)?;
-        positive("k3", k3)?;
+        check_positive("k2", k2)?;
+        check_positive("k3", k3)?;
         Ok(Samson {
             car,
             path,

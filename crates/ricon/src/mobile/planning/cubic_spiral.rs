@@ -24,8 +24,8 @@
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-use super::{invalid, wrap};
-use crate::error::{check_finite, check_len, check_vector, Result};
+use crate::error::{check_finite, check_len, check_vector, invalid, Result};
+use crate::spatial::wrap;
 
 /// One cubic spiral from `start` (pose [x, y, θ]) of `length` (m) and `deflection` α (rad).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -17,8 +17,7 @@ use std::f64::consts::TAU;
 
 use nalgebra::{DMatrix, DVector};
 
-use super::invalid;
-use crate::error::{check_len, check_vector, Error, Result};
+use crate::error::{check_len, check_vector, invalid, Error, Result};
 
 /// Σ_{p,m} tᵖ (c_{p,m} cos mωt + s_{p,m} sin mωt) for p < `powers`, m < `harmonics`.
 #[derive(Debug, Clone, PartialEq)]

@@ -18,12 +18,3 @@ pub use dubins::{dubins, Dubins, DubinsWord};
 pub use reeds_shepp::{reeds_shepp, reeds_shepp_candidates};
 pub use segment_path::{Segment, SegmentPath, Steer, MAX_SEGMENTS};
 pub use steering::{sinusoid_inputs, steer_polynomial, steer_sinusoids, ChainedPath};
-
-use std::f64::consts::{PI, TAU};
-
-/// The angle `a` wrapped to [−π, π).
-pub(crate) fn wrap(a: f64) -> f64 {
-    a - TAU * ((a + PI) / TAU).floor()
-}
-
-pub(crate) use crate::error::invalid;

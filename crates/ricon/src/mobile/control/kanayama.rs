@@ -13,9 +13,9 @@
 //! loop has the characteristic polynomial λ² + v_r K_θ λ + v_r² K_y, critically damped for
 //! K_θ = 2√K_y ([`Kanayama::critically_damped`]).
 
-use super::{positive, Limiter, RefPoint, UnicycleController};
-use crate::error::{check_finite, check_vector, Result};
-use crate::trajectory::mobile::{invalid, wrap};
+use super::{Limiter, RefPoint, UnicycleController};
+use crate::error::{check_finite, check_positive, check_vector, invalid, Result};
+use crate::spatial::wrap;
 
 /// The tracking error [e_x, e_y, e_θ] of `pose` from `reference` in the robot frame.
 pub fn tracking_error(pose: &[f64; 3], reference: &[f64; 3]) -> [f64; 3] {
@@ -59,9 +59,9 @@ pub struct Kanayama {
 impl Kanayama {
     /// Gains K_x (1/s), K_y (1/m²), K_θ (1/m), each finite and > 0 (the condition of V̇ ≤ 0).
     pub fn new(kx: f64, ky: f64, ktheta: f64) -> Result<Self> {
-        positive("kx", kx)?;
-        positive("ky", ky)?;
-        positive("ktheta", ktheta)?;
+        check_positive("kx", kx)?;
+        check_positive("ky", ky)?;
+        check_positive("ktheta", ktheta)?;
         Ok(Kanayama {
             kx,
             ky,
@@ -73,7 +73,7 @@ impl Kanayama {
 
     /// The critically damped gains K_θ = 2√K_y.
     pub fn critically_damped(kx: f64, ky: f64) -> Result<Self> {
-        positive("ky", ky)?;
+        check_positive("ky", ky)?;
         Self::new(kx, ky, 2.0 * ky.sqrt())
     }
 

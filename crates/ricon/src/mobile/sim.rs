@@ -10,14 +10,15 @@
 
 use nalgebra::DMatrix;
 
-use crate::control::mobile::kanayama::rotated_error;
-use crate::control::mobile::{
+use super::control::kanayama::rotated_error;
+use super::control::{
     check_moving, tracking_error, Backstepping, Car, PathFollower, RefPoint, TrailerController,
     UnicycleController,
 };
-use crate::error::{check_vector, Error, Result};
-use crate::mobile::{reduced_acceleration, ReducedData, ReducedModel, TractorTrailer};
-use crate::trajectory::mobile::invalid;
+use super::dynamics::{kinetic_energy, reduced_acceleration, ReducedData, ReducedModel};
+use super::trailer::TractorTrailer;
+use crate::error::{check_time_step, check_vector, Error, Result};
+use crate::spatial::wrap;
 
 /// A reference sampled once per step: K rows of posture [x, y, θ], K speeds v_r, K turn rates
 /// ω_r, and optionally K rows of their rates [v̇_r, ω̇_r] (zero when absent).
@@ -68,7 +69,7 @@ impl MobileReference<'_> {
 /// controller has one (else empty) and, for the dynamic robot, ν (K rows of 2) and the velocity
 /// error v_c − ν (K rows of 2; else empty).
 #[derive(Debug, Clone, PartialEq)]
-pub struct MobileSimResult {
+pub struct MobileRun {
     pub t: Vec<f64>,
     pub state: Vec<f64>,
     pub input: Vec<f64>,
@@ -78,9 +79,9 @@ pub struct MobileSimResult {
     pub velocity_error: Vec<f64>,
 }
 
-impl MobileSimResult {
+impl MobileRun {
     fn with_capacity(steps: usize, n: usize) -> Self {
-        MobileSimResult {
+        MobileRun {
             t: Vec::with_capacity(steps),
             state: Vec::with_capacity(steps * n),
             input: Vec::with_capacity(steps * 2),
@@ -185,15 +186,6 @@ fn diverged(time: f64, e: Error) -> Error {
     }
 }
 
-fn check_dt(dt: f64) -> Result<()> {
-    check_vector("dt", &[dt], 1)?;
-    if dt > 0.0 {
-        Ok(())
-    } else {
-        Err(invalid("dt", "a finite time step > 0 s", dt.to_string()))
-    }
-}
-
 /// The unicycle under `controller` from `pose0` along `reference` (K steps of `dt`). A
 /// controller that needs a moving reference refuses one with v_r ≡ 0.
 pub fn simulate_unicycle(
@@ -201,14 +193,14 @@ pub fn simulate_unicycle(
     reference: &MobileReference<'_>,
     pose0: &[f64; 3],
     dt: f64,
-) -> Result<MobileSimResult> {
+) -> Result<MobileRun> {
     let steps = reference.steps()?;
     check_vector("pose0", pose0, 3)?;
-    check_dt(dt)?;
+    check_time_step("dt", dt)?;
     if controller.needs_reference_motion() {
         check_moving(reference.v)?;
     }
-    let mut out = MobileSimResult::with_capacity(steps, 3);
+    let mut out = MobileRun::with_capacity(steps, 3);
     let mut pose = *pose0;
     let mut u = [0.0; 2];
     controller.reset();
@@ -237,11 +229,11 @@ pub fn simulate_car(
     pose0: &[f64; 3],
     steps: usize,
     dt: f64,
-) -> Result<MobileSimResult> {
+) -> Result<MobileRun> {
     check_vector("pose0", pose0, 3)?;
     check_vector("speed", &[speed], 1)?;
-    check_dt(dt)?;
-    let mut out = MobileSimResult::with_capacity(steps, 3);
+    check_time_step("dt", dt)?;
+    let mut out = MobileRun::with_capacity(steps, 3);
     let mut pose = *pose0;
     follower.reset();
     for k in 0..steps {
@@ -263,11 +255,11 @@ pub fn simulate_trailer(
     state0: &[f64],
     steps: usize,
     dt: f64,
-) -> Result<MobileSimResult> {
+) -> Result<MobileRun> {
     let n = model.trailers();
     check_vector("state0", state0, n + 3)?;
-    check_dt(dt)?;
-    let mut out = MobileSimResult::with_capacity(steps, n + 3);
+    check_time_step("dt", dt)?;
+    let mut out = MobileRun::with_capacity(steps, n + 3);
     let mut state = state0.to_vec();
     let mut speeds = vec![0.0; n + 1];
     let mut rk4 = Rk4::new(n + 3);
@@ -277,7 +269,7 @@ pub fn simulate_trailer(
         let z = controller.chained();
         let hitch = state[2..]
             .windows(2)
-            .map(|w| crate::trajectory::mobile::wrap(w[0] - w[1]).abs())
+            .map(|w| wrap(w[0] - w[1]).abs())
             .fold(0.0, f64::max);
         out.record(t, &state, u, [z[n + 2], z[n + 1].atan(), hitch]);
         rk4.advance(&mut state, dt, t + dt, |x, dx| {
@@ -296,7 +288,7 @@ pub fn simulate_dynamic<M: ReducedModel, P: ReducedModel>(
     q0: &[f64],
     nu0: &[f64; 2],
     dt: f64,
-) -> Result<MobileSimResult> {
+) -> Result<MobileRun> {
     let steps = reference.steps()?;
     let (nq, nn, nt) = plant.sizes();
     if nn != 2 || nt != 2 {
@@ -308,9 +300,9 @@ pub fn simulate_dynamic<M: ReducedModel, P: ReducedModel>(
     }
     check_vector("q0", q0, nq)?;
     check_vector("nu0", nu0, 2)?;
-    check_dt(dt)?;
+    check_time_step("dt", dt)?;
     check_moving(reference.v)?;
-    let mut out = MobileSimResult::with_capacity(steps, nq);
+    let mut out = MobileRun::with_capacity(steps, nq);
     out.nu.reserve(2 * steps);
     out.velocity_error.reserve(2 * steps);
     let mut x = [q0, nu0.as_slice()].concat();
@@ -342,4 +334,98 @@ pub fn simulate_dynamic<M: ReducedModel, P: ReducedModel>(
         })?;
     }
     Ok(out)
+}
+
+/// A run of [`simulate`]: K + 1 samples of q, ν, kinetic energy, and K constraint residuals of
+/// the discrete motion ‖A(q)(q_{k+1} − q_k)/dt‖.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MobileSimResult {
+    pub q: Vec<f64>,
+    pub nu: Vec<f64>,
+    pub energy: Vec<f64>,
+    pub residual: Vec<f64>,
+}
+
+/// Integrate the reduced dynamics by RK4 with step `dt` from (q₀, ν₀) under the inputs `tau`
+/// (K rows of nτ, each held over one step).
+pub fn simulate(
+    model: &dyn ReducedModel,
+    q0: &[f64],
+    nu0: &[f64],
+    tau: &[f64],
+    dt: f64,
+) -> Result<MobileSimResult> {
+    let (nq, nn, nt) = model.sizes();
+    check_vector("q0", q0, nq)?;
+    check_vector("nu0", nu0, nn)?;
+    let steps = tau.len() / nt.max(1);
+    if tau.len() != steps * nt {
+        return Err(Error::Shape {
+            arg: "tau",
+            expected: format!("(K, {nt})"),
+            got: format!("{} values", tau.len()),
+        });
+    }
+    check_vector("tau", tau, steps * nt)?;
+    if !(dt > 0.0 && dt.is_finite()) {
+        return Err(Error::InvalidArgument {
+            arg: "dt",
+            expected: "a finite step > 0 s".into(),
+            got: dt.to_string(),
+        });
+    }
+    let mut data = ReducedData::new(model);
+    let mut run = MobileSimResult {
+        q: q0.to_vec(),
+        nu: nu0.to_vec(),
+        energy: Vec::with_capacity(steps + 1),
+        residual: Vec::with_capacity(steps),
+    };
+    let (mut q, mut nu) = (q0.to_vec(), nu0.to_vec());
+    let mut kq = [vec![0.0; nq], vec![0.0; nq], vec![0.0; nq], vec![0.0; nq]];
+    let mut kn = [vec![0.0; nn], vec![0.0; nn], vec![0.0; nn], vec![0.0; nn]];
+    let (mut qs, mut ns, mut before) = (vec![0.0; nq], vec![0.0; nn], vec![0.0; nq]);
+    for (k, u) in tau.chunks(nt.max(1)).enumerate() {
+        for stage in 0..4 {
+            qs.copy_from_slice(&q);
+            ns.copy_from_slice(&nu);
+            if stage > 0 {
+                let h = [0.5, 0.5, 1.0][stage - 1] * dt;
+                qs.iter_mut()
+                    .zip(&kq[stage - 1])
+                    .for_each(|(x, k)| *x += h * k);
+                ns.iter_mut()
+                    .zip(&kn[stage - 1])
+                    .for_each(|(x, k)| *x += h * k);
+            }
+            reduced_acceleration(model, &mut data, &qs, &ns, u, &mut kn[stage])?;
+            kq[stage].copy_from_slice(&data.qd);
+            if stage == 0 {
+                // The energy of the step's start state, from the M and S just computed.
+                run.energy.push(data.energy);
+            }
+        }
+        before.copy_from_slice(&q);
+        for i in 0..nq {
+            q[i] += dt / 6.0 * (kq[0][i] + 2.0 * kq[1][i] + 2.0 * kq[2][i] + kq[3][i]);
+        }
+        for i in 0..nn {
+            nu[i] += dt / 6.0 * (kn[0][i] + 2.0 * kn[1][i] + 2.0 * kn[2][i] + kn[3][i]);
+        }
+        if let Some(i) = q.iter().chain(&nu).position(|x| !x.is_finite()) {
+            return Err(Error::Diverged {
+                time: (k + 1) as f64 * dt,
+                detail: format!("state element {i} left the finite range"),
+            });
+        }
+        // The constraints on the step's secant, at its midpoint.
+        for i in 0..nq {
+            (qs[i], before[i]) = (0.5 * (q[i] + before[i]), (q[i] - before[i]) / dt);
+        }
+        run.residual.push(model.constraint_residual(&qs, &before));
+        run.q.extend_from_slice(&q);
+        run.nu.extend_from_slice(&nu);
+    }
+    run.energy.push(kinetic_energy(model, &mut data, &q, &nu));
+    Ok(run)
 }

@@ -15,8 +15,8 @@
 
 use nalgebra::{DMatrix, DVector, Matrix2, Vector2};
 
-use super::{positive, tracking_error, Kanayama, RefPoint};
-use crate::error::{check_len, check_vector, Error, Result};
+use super::{tracking_error, Kanayama, RefPoint};
+use crate::error::{check_len, check_positive, check_vector, Error, Result};
 use crate::mobile::ReducedModel;
 
 /// The Fierro–Lewis controller: a [`Kanayama`] law, the velocity gains K₄ and the controller's
@@ -49,8 +49,8 @@ impl<M: ReducedModel> Backstepping<M> {
                 ),
             });
         }
-        positive("k4[0]", k4[0])?;
-        positive("k4[1]", k4[1])?;
+        check_positive("k4[0]", k4[0])?;
+        check_positive("k4[1]", k4[1])?;
         Ok(Backstepping {
             model,
             kinematic,
