@@ -5,8 +5,9 @@ use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
 use pyo3::types::PyType;
 use ricon::mobile::planning::{
-    self as plan, ChainedForm, KinematicCar, OnAxleTrailers, SegmentPath, Steer, Unicycle,
+    self as plan, ChainedForm, OnAxleTrailers, SegmentPath, Steer, Unicycle,
 };
+use ricon::mobile::Car;
 
 use crate::convert::{input, small_vector, vec_array};
 use crate::errors::{raise, IntoPy};
@@ -336,7 +337,7 @@ pub fn sinusoid_inputs(
 
 enum Form {
     Unicycle(Unicycle),
-    Car(KinematicCar),
+    Car(Car),
     Trailers(OnAxleTrailers),
 }
 
@@ -382,7 +383,7 @@ impl PyChainedForm {
     #[classmethod]
     fn car(_cls: &Bound<'_, PyType>, wheelbase: f64) -> PyResult<Self> {
         Ok(PyChainedForm {
-            form: Form::Car(KinematicCar::new(wheelbase).py_err()?),
+            form: Form::Car(Car::unlimited(wheelbase).py_err()?),
         })
     }
     #[classmethod]

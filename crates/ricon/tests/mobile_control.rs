@@ -682,3 +682,30 @@ fn bad_input_is_a_typed_error() {
         other => panic!("expected divergence, got {other:?}"),
     }
 }
+
+#[test]
+fn planned_paths_are_sampled_forwards_only_and_trailers_share_one_geometry() {
+    let spiral = cubic_spiral(&[0.0; 3], &[4.0, 1.0, 0.0]).unwrap();
+    let sampled = SampledPath::from_path(&spiral, 0.01).unwrap();
+    let by_fn = SampledPath::from_fn(spiral.length(), sampled.len(), |s| {
+        (spiral.pose(s), spiral.curvature(s))
+    })
+    .unwrap();
+    assert_eq!(sampled, by_fn);
+    let back = ricon::mobile::planning::reeds_shepp(&[0.0; 3], &[-3.0, 0.0, 0.0], 1.0).unwrap();
+    let e = SampledPath::from_path(&back, 0.01).unwrap_err();
+    assert!(e.to_string().contains("reverse"), "{e}");
+    assert!(SampledPath::from_path(&spiral, 0.0).is_err());
+    let model = TractorTrailer::new(vec![1.0, 1.2], 0.3, 0.1).unwrap();
+    let state = [2.0, 1.0, 0.3, 0.2, -0.1];
+    let last = model.last_axle(&state).unwrap();
+    let form = OnAxleTrailers::of(&model).unwrap();
+    assert_eq!([last[0], last[1]], form.last_axle(&state));
+    assert_eq!(last[2], -0.1);
+    let mut axles = [0.0; 6];
+    model.axles(&state, &mut axles).unwrap();
+    assert_eq!(&axles[..2], &[2.0, 1.0]);
+    assert_eq!(&axles[4..], &[last[0], last[1]]);
+    let hitch = (axles[0] - axles[2]).hypot(axles[1] - axles[3]);
+    assert!((hitch - 1.0).abs() < 1e-12);
+}

@@ -324,3 +324,44 @@ fn trailers_settle_to_the_steady_turn() {
     assert!((wheels[1] - wheels[0] - 2.0 * 0.4 * w / 0.2).abs() < 1e-6);
     assert!(tractor_trailer(&[0.0], 0.4, 0.2).is_err());
 }
+
+#[test]
+fn batches_name_their_row_and_dead_reckoning_integrates_the_sensed_twists() {
+    let dd = differential_drive(R, 0.4).unwrap();
+    let mut steering = dd.reference_steering();
+    let mut out = [0.0; 4];
+    dd.actuated_inverse_rows(&[0.5, 0.0, 1.0, 0.2, 0.0, 0.0], &mut steering, &mut out)
+        .unwrap();
+    assert_eq!(&out[..2], &actuated(&dd, [0.5, 0.0, 1.0])[..]);
+    let e = dd
+        .actuated_inverse_rows(&[0.5, 0.0, 1.0, 0.0, 0.3, 0.0], &mut steering, &mut out)
+        .unwrap_err();
+    assert!(matches!(e, Error::Row { row: 1, .. }), "{e}");
+    // Driving straight at 0.5 m/s for 2 s, then turning on the spot at 1 rad/s for 1 s.
+    let sensed = [0.5 / R, 0.5 / R, -0.2 / R, 0.2 / R];
+    let (mut poses, mut residual) = ([0.0; 9], [1.0; 2]);
+    dd.dead_reckoning(
+        &sensed,
+        &[0.0, 2.0, 3.0],
+        &[0.0; 3],
+        &[],
+        &mut poses,
+        &mut residual,
+    )
+    .unwrap();
+    let expected = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 1.0];
+    assert!(
+        poses
+            .iter()
+            .zip(&expected)
+            .all(|(a, b)| (a - b).abs() < 1e-12),
+        "{poses:?}"
+    );
+    assert!(residual.iter().all(|r| r.abs() < 1e-12));
+    let blind = MobileRobot::new(
+        "blind",
+        vec![Wheel::new("w", WheelKind::Ball, [0.0, 0.0], 0.0, R).unwrap()],
+    )
+    .unwrap();
+    assert!(matches!(blind.sensed_width(), Err(Error::Singular { .. })));
+}

@@ -8,7 +8,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use ricon::mobile::planning::*;
-use ricon::mobile::TractorTrailer;
+use ricon::mobile::{Car, TractorTrailer};
 use ricon::Error;
 
 fn rng(seed: u64) -> ChaCha8Rng {
@@ -102,7 +102,7 @@ fn unicycle_rates(s: &[f64], [v, w]: [f64; 2], out: &mut [f64]) {
 fn unicycle_and_car_follow_the_chained_system() {
     let mut r = rng(1);
     let l = 2.5;
-    let car = KinematicCar::new(l).unwrap();
+    let car = Car::unlimited(l).unwrap();
     let car_rates = |s: &[f64], [v, pd]: [f64; 2], out: &mut [f64]| {
         out.copy_from_slice(&[v * s[2].cos(), v * s[2].sin(), v * s[3].tan() / l, pd]);
     };
@@ -156,7 +156,7 @@ fn zero_and_one_trailer_reduce_to_unicycle_and_car() {
     let mut r = rng(3);
     let d = 1.7;
     let one = OnAxleTrailers::new(&[d]).unwrap();
-    let car = KinematicCar::new(d).unwrap();
+    let car = Car::unlimited(d).unwrap();
     let zero = OnAxleTrailers::new(&[]).unwrap();
     for _ in 0..100 {
         let (x, y, t0, t1) = (
@@ -187,7 +187,7 @@ fn chained_forms_refuse_singular_and_bad_input() {
         Unicycle.to_chained(&[0.0, 0.0, FRAC_PI_2], &mut z[..3])
     ));
     assert!(singular(Unicycle.to_chained(&[0.0, 0.0, 3.0], &mut z[..3])));
-    let car = KinematicCar::new(1.0).unwrap();
+    let car = Car::unlimited(1.0).unwrap();
     assert!(singular(car.to_chained(&[0.0, 0.0, 0.1, 1.6], &mut z)));
     let two = OnAxleTrailers::new(&[1.0, 1.0]).unwrap();
     let mut z5 = [0.0; 5];
@@ -203,7 +203,7 @@ fn chained_forms_refuse_singular_and_bad_input() {
         Err(Error::Shape { .. })
     ));
     assert!(matches!(
-        KinematicCar::new(0.0),
+        Car::unlimited(0.0),
         Err(Error::InvalidArgument { .. })
     ));
     assert!(matches!(
@@ -476,7 +476,7 @@ fn dubins_and_reeds_shepp_hand_cases() {
     // Poses along the path are sampled into a caller buffer.
     let s = [0.0, 0.5 * d.path.length(), d.path.length()];
     let mut poses = [0.0; 9];
-    d.path.sample(&s, &mut poses).unwrap();
+    d.path.poses(&s, &mut poses).unwrap();
     let mid = [
         r * (FRAC_PI_2 / 2.0).sin(),
         r * (1.0 - (FRAC_PI_2 / 2.0).cos()),
@@ -572,7 +572,8 @@ fn other_postures_are_split_into_two_symmetric_spirals() {
         ));
         let s = [0.0, 0.5 * j, j, path.length()];
         let (mut poses, mut kappa) = ([0.0; 12], [0.0; 4]);
-        path.sample(&s, &mut poses, &mut kappa).unwrap();
+        path.poses(&s, &mut poses).unwrap();
+        path.curvatures(&s, &mut kappa).unwrap();
         assert!(same_pose([poses[9], poses[10], poses[11]], &p2, 1e-9));
         assert!(kappa[0].abs() < 1e-15 && kappa[3].abs() < 1e-12);
     }

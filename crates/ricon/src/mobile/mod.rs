@@ -6,6 +6,7 @@
 //! Velocities are planar twists v = [vₓ, v_y, ω] of the robot frame relative to the floor in
 //! robot axes (m/s, rad/s); poses are [x, y, θ] of the robot frame in the floor frame.
 
+pub mod car;
 pub mod control;
 pub mod dynamics;
 pub mod models;
@@ -16,6 +17,7 @@ pub mod sim;
 pub mod trailer;
 pub mod wheel;
 
+pub use car::Car;
 pub use dynamics::{
     kinetic_energy, reduced_acceleration, DifferentialDriveDynamics, OmniDynamics, ReducedData,
     ReducedModel,

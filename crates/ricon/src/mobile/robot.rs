@@ -19,6 +19,7 @@ use std::borrow::Cow;
 
 use nalgebra::{DMatrix, Matrix3, Vector2, Vector3};
 
+use super::odometry::integrate;
 use super::wheel::{Wheel, WheelKind};
 use crate::error::{check_len, check_vector, Error, Result};
 
@@ -179,6 +180,21 @@ impl MobileRobot {
         self.sensed_count
     }
 
+    /// Number of sensed variables, refusing (`Error::Singular`) a robot without any: it has no
+    /// sensed forward solution.
+    pub fn sensed_width(&self) -> Result<usize> {
+        match self.sensed_count {
+            0 => Err(Error::Singular {
+                what: "sensed forward solution",
+                detail: format!(
+                    "robot \"{}\": no wheel is sensed, so no body velocity can be sensed",
+                    self.name
+                ),
+            }),
+            w => Ok(w),
+        }
+    }
+
     /// Names of the actuated variables: rolling of driven wheels, steering angle of driven
     /// steered wheels.
     pub fn actuated_names(&self) -> Vec<String> {
@@ -283,6 +299,25 @@ impl MobileRobot {
         self.select(|w| w.driven, rates, steering, out);
     }
 
+    /// [`Self::inverse`] then [`Self::actuated`] for each row of body velocities `v` (K rows of
+    /// 3) in turn, so each steered wheel picks the angle nearer its previous one in `steering`
+    /// (updated): K rows of the actuated variables into `out`. An error names its row.
+    pub fn actuated_inverse_rows(
+        &self,
+        v: &[f64],
+        steering: &mut [f64],
+        out: &mut [f64],
+    ) -> Result<()> {
+        let mut rates = vec![0.0; self.variable_count()];
+        let width = self.actuated_count().max(1);
+        for (row, (vi, o)) in v.chunks(3).zip(out.chunks_mut(width)).enumerate() {
+            self.inverse(vi, steering, &mut rates)
+                .map_err(|e| in_row(row, e))?;
+            self.actuated(&rates, steering, o);
+        }
+        Ok(())
+    }
+
     fn select(
         &self,
         pick: impl Fn(&Wheel) -> bool,
@@ -301,6 +336,44 @@ impl MobileRobot {
                 k += 1;
             }
         }
+    }
+
+    /// [`Self::forward`] for each of the K rows of `sensed` (rows of [`Self::sensed_width`]): K
+    /// rows of 3 into `v` and K residuals into `residual`. An error names its row.
+    pub fn forward_rows(
+        &self,
+        sensed: &[f64],
+        steering: &[f64],
+        v: &mut [f64],
+        residual: &mut [f64],
+    ) -> Result<()> {
+        let width = self.sensed_width()?;
+        for (row, (s, (vi, r))) in sensed
+            .chunks(width)
+            .zip(v.chunks_mut(3).zip(residual.iter_mut()))
+            .enumerate()
+        {
+            *r = self.forward(s, steering, vi).map_err(|e| in_row(row, e))?;
+        }
+        Ok(())
+    }
+
+    /// Dead reckoning from sensed wheel data: the sensed forward solution of each of the K rows
+    /// of `sensed`, held over the intervals of `times` (K + 1 instants, s) and integrated exactly
+    /// from `pose0` ([`super::odometry::integrate`]): K + 1 poses into `poses` (rows of 3) and
+    /// the slip residual of each row into `residual` (K).
+    pub fn dead_reckoning(
+        &self,
+        sensed: &[f64],
+        times: &[f64],
+        pose0: &[f64; 3],
+        steering: &[f64],
+        poses: &mut [f64],
+        residual: &mut [f64],
+    ) -> Result<()> {
+        let mut twists = vec![0.0; 3 * residual.len()];
+        self.forward_rows(sensed, steering, &mut twists, residual)?;
+        integrate(pose0, &twists, times, poses)
     }
 
     /// Sensed forward solution: the least-squares body velocity `v` from the sensed variables
@@ -481,6 +554,14 @@ fn contact_velocity(v: &Vector3<f64>, c: &Vector2<f64>) -> Vector2<f64> {
 }
 
 /// The heading along `vc` nearer to `current` (a wheel may roll backwards); `current` if `vc` = 0.
+/// `e` as the error of row `row` of a batch.
+fn in_row(row: usize, e: Error) -> Error {
+    Error::Row {
+        row,
+        source: Box::new(e),
+    }
+}
+
 fn align(vc: Vector2<f64>, current: f64) -> f64 {
     if vc.norm() <= 1e-12 {
         return current;

@@ -240,7 +240,7 @@ pub fn simulate_car(
         let t = k as f64 * dt;
         let phi = follower.step(&pose, speed).map_err(|e| diverged(t, e))?;
         out.record(t, &pose, [speed, phi], follower.path_error());
-        let rates = [speed, speed * phi.tan() / car.wheelbase];
+        let rates = [speed, car.turn_rate(speed, phi)];
         let heading = pose[2].sin_cos();
         unicycle_rk4(&mut pose, heading, rates, dt, t + dt)?;
     }

@@ -1,10 +1,13 @@
 //! A tractor pulling n trailers, each hitched on the axle of the body in front (SCOPE 2.13,
 //! 5.5): the standard n-trailer kinematics. With tractor speed v₀ and turn rate ω₀, trailer i
 //! (hitch length dᵢ from the previous axle to its own) has vᵢ = vᵢ₋₁·cos(θᵢ₋₁ − θᵢ) and
-//! θ̇ᵢ = vᵢ₋₁·sin(θᵢ₋₁ − θᵢ)/dᵢ.
+//! θ̇ᵢ = vᵢ₋₁·sin(θᵢ₋₁ − θᵢ)/dᵢ. Trailer i's axle midpoint lies dᵢ behind the one in front,
+//! along its heading θᵢ.
 
 use crate::error::{check_len, check_vector, Error, Result};
 
+/// A tractor with n on-axle trailers: its state is [x, y, θ₀, θ₁ … θₙ], the tractor's axle
+/// midpoint (m) and every body's heading (rad).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TractorTrailer {
     /// Hitch lengths d₁ … dₙ (m).
@@ -15,6 +18,8 @@ pub struct TractorTrailer {
 }
 
 impl TractorTrailer {
+    /// A tractor pulling trailers of hitch lengths `hitches` (m), every axle of half track
+    /// `half_track` (m) on wheels of radius `radius` (m); all finite and > 0, else `Error::Model`.
     pub fn new(hitches: Vec<f64>, half_track: f64, radius: f64) -> Result<Self> {
         for (i, d) in hitches.iter().enumerate() {
             if !(*d > 0.0 && d.is_finite()) {
@@ -43,6 +48,26 @@ impl TractorTrailer {
     /// Number of trailers.
     pub fn trailers(&self) -> usize {
         self.hitches.len()
+    }
+
+    /// Every body's axle midpoint [x, y] (m) of `state` (n + 3), tractor first, into `out`
+    /// (n + 1 rows of 2).
+    pub fn axles(&self, state: &[f64], out: &mut [f64]) -> Result<()> {
+        check_vector("state", state, self.trailers() + 3)?;
+        check_len("out", out, 2 * (self.trailers() + 1))?;
+        for (o, p) in out.chunks_mut(2).zip(axles(&self.hitches, state)) {
+            o.copy_from_slice(&p);
+        }
+        Ok(())
+    }
+
+    /// The last trailer's axle pose [xₙ, yₙ, θₙ] (m, rad) of `state` (n + 3): the point whose
+    /// path the chained form and the trailer controllers steer.
+    pub fn last_axle(&self, state: &[f64]) -> Result<[f64; 3]> {
+        let n = self.trailers();
+        check_vector("state", state, n + 3)?;
+        let [x, y] = last_axle(&self.hitches, state);
+        Ok([x, y, state[n + 2]])
     }
 
     /// State rates for the state [x, y, θ₀, θ₁ … θₙ] (the tractor's axle midpoint and every
@@ -85,4 +110,28 @@ impl TractorTrailer {
         }
         Ok(())
     }
+}
+
+/// The axle midpoints of `state` = [x, y, θ₀ … θₙ] for hitch lengths `hitches` (d₁ … dₙ): the
+/// tractor's (x, y), then each trailer's dᵢ(cos θᵢ, sin θᵢ) behind the one in front.
+pub(crate) fn axles<'a>(
+    hitches: &'a [f64],
+    state: &'a [f64],
+) -> impl Iterator<Item = [f64; 2]> + 'a {
+    let start = [state[0], state[1]];
+    std::iter::once(start).chain(
+        hitches
+            .iter()
+            .zip(&state[3..])
+            .scan(start, |[x, y], (d, th)| {
+                *x -= d * th.cos();
+                *y -= d * th.sin();
+                Some([*x, *y])
+            }),
+    )
+}
+
+/// The last axle midpoint of [`axles`].
+pub(crate) fn last_axle(hitches: &[f64], state: &[f64]) -> [f64; 2] {
+    axles(hitches, state).last().expect("the tractor's axle")
 }

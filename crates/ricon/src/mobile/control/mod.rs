@@ -29,6 +29,7 @@ pub mod pure_pursuit;
 pub mod samson;
 pub mod stanley;
 
+pub use super::car::Car;
 pub use backstepping::Backstepping;
 pub use chained_control::{jackknifed, ChainedPathFollower, ChainedStabiliser, TrailerController};
 pub use kanayama::{check_moving, tracking_error, Kanayama};
@@ -39,7 +40,7 @@ pub use pure_pursuit::PurePursuit;
 pub use samson::{Samson, SamsonLaw};
 pub use stanley::Stanley;
 
-use crate::error::{check_positive, check_vector, invalid, Result};
+use crate::error::{check_vector, invalid, Result};
 
 /// The reference at one instant: posture [x_r, y_r, θ_r], velocities (v_r, ω_r) and their rates
 /// (v̇_r, ω̇_r), the latter used only by the dynamic controller. A car's reference curvature is
@@ -112,42 +113,6 @@ pub trait PathFollower: Send {
     /// positive left of the path) and heading error θ − θ_path (rad) of the follower's reference
     /// point (the rear axle; the front axle for Stanley).
     fn path_error(&self) -> [f64; 3];
-}
-
-/// A kinematic car with rear-axle reference point: ẋ = v cos θ, ẏ = v sin θ, θ̇ = v tan φ / L,
-/// steering |φ| ≤ φ_max.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Car {
-    /// Wheelbase L (m).
-    pub wheelbase: f64,
-    /// Steering limit φ_max (rad, in (0, π/2)).
-    pub max_steer: f64,
-}
-
-impl Car {
-    /// A car of `wheelbase` (m, > 0) and steering limit `max_steer` (rad, in (0, π/2)).
-    pub fn new(wheelbase: f64, max_steer: f64) -> Result<Self> {
-        check_positive("wheelbase", wheelbase)?;
-        check_positive("max_steer", max_steer)?;
-        if max_steer >= std::f64::consts::FRAC_PI_2 {
-            return Err(invalid(
-                "max_steer",
-                "a steering limit < π/2 rad",
-                max_steer.to_string(),
-            ));
-        }
-        Ok(Car {
-            wheelbase,
-            max_steer,
-        })
-    }
-
-    /// The steering angle φ = atan(L·c) that drives the curvature `c` (1/m), clipped to ±φ_max.
-    pub fn steer_for(&self, curvature: f64) -> f64 {
-        (self.wheelbase * curvature)
-            .atan()
-            .clamp(-self.max_steer, self.max_steer)
-    }
 }
 
 /// sin x / x, by its series near 0 where the quotient loses precision.

@@ -1,10 +1,14 @@
 //! A path sampled as a polyline of postures with curvatures, the reference of the path
 //! followers: built from any planner's path (cubic spirals, Dubins, Reeds–Shepp forward
-//! segments) by [`SampledPath::from_fn`], or from arrays. Arc length is the cumulative chord
+//! segments) by [`SampledPath::from_path`] or [`SampledPath::from_fn`], or from arrays. Arc length is the cumulative chord
 //! length; between samples heading and curvature are interpolated linearly.
 
-use crate::error::{check_positive, check_vector, invalid, Error, Result};
+use crate::error::{check_distance, check_positive, check_vector, invalid, Error, Result};
+use crate::mobile::planning::PlanarPath;
 use crate::spatial::wrap;
+
+/// The most samples [`SampledPath::from_path`] takes, however small its step.
+const MAX_SAMPLES: usize = 1_000_000;
 
 /// The projection of a point on the path.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,6 +77,31 @@ impl SampledPath {
         f: impl Fn(f64) -> ([f64; 3], f64),
     ) -> Result<Self> {
         check_positive("length", length)?;
+        Self::at_equal_steps(length, samples, f)
+    }
+
+    /// A planned `path` sampled at equal steps of at most `step` (m, > 0), its ends included; the
+    /// followers drive forwards, so a path with reverse segments is refused (split it at its
+    /// cusps).
+    pub fn from_path(path: &dyn PlanarPath, step: f64) -> Result<Self> {
+        check_distance("step", step)?;
+        if path.reverses() {
+            return Err(invalid(
+                "path",
+                "a path driven forwards, as the followers drive (split it at its cusps)",
+                "a path with reverse segments",
+            ));
+        }
+        let length = path.length();
+        let samples = ((length / step).ceil() as usize).clamp(2, MAX_SAMPLES) + 1;
+        Self::at_equal_steps(length, samples, |s| (path.pose(s), path.curvature(s)))
+    }
+
+    fn at_equal_steps(
+        length: f64,
+        samples: usize,
+        f: impl Fn(f64) -> ([f64; 3], f64),
+    ) -> Result<Self> {
         let mut poses = Vec::with_capacity(3 * samples);
         let mut curvatures = Vec::with_capacity(samples);
         for i in 0..samples {

@@ -13,7 +13,8 @@
 use std::f64::consts::FRAC_PI_4;
 
 use crate::error::{check_distance, check_len, check_vector, invalid, Error, Result};
-use crate::mobile::TractorTrailer;
+use crate::mobile::trailer::{self, TractorTrailer};
+use crate::mobile::Car;
 use crate::spatial::wrap;
 
 /// A kinematic model with a (2, n) chained form: state and input maps both ways.
@@ -91,46 +92,31 @@ impl ChainedForm for Unicycle {
     }
 }
 
-/// The kinematic car with rear-axle reference point and wheelbase L: state [x, y, θ, φ] (φ the
-/// steering angle), inputs (v, φ̇) with v the rear-axle speed; ẋ = v cos θ, ẏ = v sin θ,
-/// θ̇ = v tan φ / L. Murray & Sastry's chained form z = (x, tan φ/(L cos³θ), tan θ, y) with
-/// u₁ = v cos θ and u₂ = ż₂ = φ̇/(L cos²φ cos³θ) + 3 v sin θ tan²φ/(L² cos⁴θ).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct KinematicCar {
-    /// Distance from the rear axle to the front axle (m).
-    pub wheelbase: f64,
+/// cos θ, sin θ, tan φ and cos²φ of a checked car state [x, y, θ, φ].
+fn car_angles(state: &[f64]) -> Result<(f64, f64, f64, f64)> {
+    check_vector("state", state, 4)?;
+    let (s, c) = regular("theta", state[2])?.sin_cos();
+    let phi = regular("phi", state[3])?;
+    let cp = phi.cos();
+    Ok((c, s, phi.tan(), cp * cp))
 }
 
-impl KinematicCar {
-    /// A car of wheelbase `wheelbase` (m, finite and > 0).
-    pub fn new(wheelbase: f64) -> Result<Self> {
-        check_distance("wheelbase", wheelbase)?;
-        Ok(Self { wheelbase })
-    }
-
-    /// cos θ, sin θ, tan φ and cos²φ of a checked state.
-    fn angles(&self, state: &[f64]) -> Result<(f64, f64, f64, f64)> {
-        check_vector("state", state, 4)?;
-        let (s, c) = regular("theta", state[2])?.sin_cos();
-        let phi = regular("phi", state[3])?;
-        let cp = phi.cos();
-        Ok((c, s, phi.tan(), cp * cp))
-    }
-
-    /// The drift term 3 v sin θ tan²φ/(L² cos⁴θ) of u₂ per unit v.
-    fn drift(&self, c: f64, s: f64, tp: f64) -> f64 {
-        let l = self.wheelbase;
-        3.0 * s * tp * tp / (l * l * c.powi(4))
-    }
+/// The drift term 3 v sin θ tan²φ/(l² cos⁴θ) of a car's u₂ per unit v (wheelbase `l`, m).
+fn car_drift(l: f64, c: f64, s: f64, tp: f64) -> f64 {
+    3.0 * s * tp * tp / (l * l * c.powi(4))
 }
 
-impl ChainedForm for KinematicCar {
+/// Murray & Sastry's chained form of the [`Car`] (state [x, y, θ, φ] of the rear axle with φ
+/// the steering angle, inputs (v, φ̇) with v the rear-axle speed): z = (x, tan φ/(L cos³θ),
+/// tan θ, y) with u₁ = v cos θ and u₂ = ż₂ = φ̇/(L cos²φ cos³θ) + 3 v sin θ tan²φ/(L² cos⁴θ).
+/// The steering limit plays no part.
+impl ChainedForm for Car {
     fn dim(&self) -> usize {
         4
     }
 
     fn to_chained(&self, state: &[f64], z: &mut [f64]) -> Result<()> {
-        let (c, _, tp, _) = self.angles(state)?;
+        let (c, _, tp, _) = car_angles(state)?;
         check_len("z", z, 4)?;
         let tt = regular("theta", state[2])?.tan();
         z.copy_from_slice(&[state[0], tp / (self.wheelbase * c.powi(3)), tt, state[1]]);
@@ -147,16 +133,18 @@ impl ChainedForm for KinematicCar {
 
     fn inputs_to_chained(&self, state: &[f64], [v, phid]: [f64; 2]) -> Result<[f64; 2]> {
         check_vector("inputs", &[v, phid], 2)?;
-        let (c, s, tp, cp2) = self.angles(state)?;
-        let u2 = phid / (self.wheelbase * cp2 * c.powi(3)) + v * self.drift(c, s, tp);
+        let (c, s, tp, cp2) = car_angles(state)?;
+        let u2 =
+            phid / (self.wheelbase * cp2 * c.powi(3)) + v * car_drift(self.wheelbase, c, s, tp);
         Ok([v * c, u2])
     }
 
     fn inputs_to_physical(&self, state: &[f64], [u1, u2]: [f64; 2]) -> Result<[f64; 2]> {
         check_vector("u", &[u1, u2], 2)?;
-        let (c, s, tp, cp2) = self.angles(state)?;
+        let (c, s, tp, cp2) = car_angles(state)?;
         let v = u1 / c;
-        let phid = (u2 - v * self.drift(c, s, tp)) * self.wheelbase * cp2 * c.powi(3);
+        let phid =
+            (u2 - v * car_drift(self.wheelbase, c, s, tp)) * self.wheelbase * cp2 * c.powi(3);
         Ok([v, phid])
     }
 }
@@ -214,12 +202,7 @@ impl OnAxleTrailers {
 
     /// The last trailer's axle midpoint of `state` = [x, y, θ₀ … θₙ] (of length n + 3).
     pub fn last_axle(&self, state: &[f64]) -> [f64; 2] {
-        let (mut x, mut y) = (state[0], state[1]);
-        for (d, th) in self.hitches.iter().zip(&state[3..]) {
-            x -= d * th.cos();
-            y -= d * th.sin();
-        }
-        [x, y]
+        trailer::last_axle(&self.hitches, state)
     }
 
     /// Checks `state` and every heading for singularity; returns the last axle position.
@@ -227,13 +210,10 @@ impl OnAxleTrailers {
         let n = self.trailers();
         check_vector("state", state, n + 3)?;
         regular("theta_n", state[n + 2])?;
-        let (mut x, mut y) = (state[0], state[1]);
-        for (i, d) in self.hitches.iter().enumerate() {
-            regular("theta_(i-1) - theta_i", state[2 + i] - state[3 + i])?;
-            let (s, c) = state[3 + i].sin_cos();
-            x -= d * c;
-            y -= d * s;
+        for w in state[2..].windows(2) {
+            regular("theta_(i-1) - theta_i", w[0] - w[1])?;
         }
+        let [x, y] = self.last_axle(state);
         Ok((x, y))
     }
 

@@ -24,7 +24,7 @@
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-use crate::error::{check_finite, check_len, check_vector, invalid, Result};
+use crate::error::{check_vector, invalid, Result};
 use crate::spatial::wrap;
 
 /// One cubic spiral from `start` (pose [x, y, θ]) of `length` (m) and `deflection` α (rad).
@@ -118,19 +118,6 @@ impl SpiralPath {
     pub fn curvature_rate(&self, s: f64) -> f64 {
         let (p, s) = self.locate(s);
         p.curvature_rate(s)
-    }
-
-    /// Poses at the arc lengths `s` (each finite) into `poses` (3 per length) and curvatures
-    /// into `curvatures` (one per length), without allocation.
-    pub fn sample(&self, s: &[f64], poses: &mut [f64], curvatures: &mut [f64]) -> Result<()> {
-        check_finite("s", s)?;
-        check_len("poses", poses, 3 * s.len())?;
-        check_len("curvatures", curvatures, s.len())?;
-        for ((si, out), k) in s.iter().zip(poses.chunks_exact_mut(3)).zip(curvatures) {
-            out.copy_from_slice(&self.pose(*si));
-            *k = self.curvature(*si);
-        }
-        Ok(())
     }
 }
 

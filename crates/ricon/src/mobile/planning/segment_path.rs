@@ -1,7 +1,7 @@
 //! Paths of circular arcs of one radius and straight lines, driven forwards or backwards: the
 //! result type of the Dubins and Reeds–Shepp planners.
 
-use crate::error::{check_finite, check_len, check_vector, invalid, Result};
+use crate::error::{check_vector, invalid, Result};
 use crate::spatial::wrap;
 
 /// How a segment steers: a left (counter-clockwise) arc, a straight line or a right arc.
@@ -143,17 +143,6 @@ impl SegmentPath {
     /// The end pose.
     pub fn end(&self) -> [f64; 3] {
         self.pose(f64::INFINITY)
-    }
-
-    /// Poses at the distances `s` (each finite) into `poses` (3 per distance), without
-    /// allocation.
-    pub fn sample(&self, s: &[f64], poses: &mut [f64]) -> Result<()> {
-        check_finite("s", s)?;
-        check_len("poses", poses, 3 * s.len())?;
-        for (si, out) in s.iter().zip(poses.chunks_exact_mut(3)) {
-            out.copy_from_slice(&self.pose(*si));
-        }
-        Ok(())
     }
 }
 
