@@ -10,8 +10,6 @@ mod ik_numeric;
 mod ik_table;
 mod learning;
 mod mobile;
-mod mobile_control;
-mod mobile_planning;
 mod models;
 mod sim;
 mod trajectory;
@@ -50,7 +48,5 @@ fn _ricon(m: &Bound<'_, PyModule>) -> PyResult<()> {
     mobile::register(m)?;
     learning::register(m)?;
     calibration::register(m)?;
-    mobile_planning::register(m)?;
-    mobile_control::register(m)?;
     Ok(())
 }

@@ -336,10 +336,11 @@ pub fn simulate_dynamic<M: ReducedModel, P: ReducedModel>(
     Ok(out)
 }
 
-/// A run of [`simulate`]: K + 1 samples of q, ν, kinetic energy, and K constraint residuals of
-/// the discrete motion ‖A(q)(q_{k+1} − q_k)/dt‖.
+/// A run of [`simulate`]: K + 1 samples of the time t_k = k·dt (s), q, ν and the kinetic energy
+/// (J), and K constraint residuals of the discrete motion ‖A(q)(q_{k+1} − q_k)/dt‖.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MobileSimResult {
+    pub t: Vec<f64>,
     pub q: Vec<f64>,
     pub nu: Vec<f64>,
     pub energy: Vec<f64>,
@@ -376,6 +377,7 @@ pub fn simulate(
     }
     let mut data = ReducedData::new(model);
     let mut run = MobileSimResult {
+        t: Vec::new(),
         q: q0.to_vec(),
         nu: nu0.to_vec(),
         energy: Vec::with_capacity(steps + 1),
@@ -427,5 +429,6 @@ pub fn simulate(
         run.nu.extend_from_slice(&nu);
     }
     run.energy.push(kinetic_energy(model, &mut data, &q, &nu));
+    run.t = (0..run.energy.len()).map(|i| i as f64 * dt).collect();
     Ok(run)
 }

@@ -24,7 +24,7 @@
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-use crate::error::{check_vector, invalid, Result};
+use crate::error::{check_finite, check_len, check_vector, invalid, Result};
 use crate::spatial::wrap;
 
 /// One cubic spiral from `start` (pose [x, y, θ]) of `length` (m) and `deflection` α (rad).
@@ -118,6 +118,16 @@ impl SpiralPath {
     pub fn curvature_rate(&self, s: f64) -> f64 {
         let (p, s) = self.locate(s);
         p.curvature_rate(s)
+    }
+
+    /// dκ/ds (1/m²) at the arc lengths `s` (each finite) into `rates`.
+    pub fn curvature_rates(&self, s: &[f64], rates: &mut [f64]) -> Result<()> {
+        check_finite("s", s)?;
+        check_len("rates", rates, s.len())?;
+        for (si, r) in s.iter().zip(rates) {
+            *r = self.curvature_rate(*si);
+        }
+        Ok(())
     }
 }
 

@@ -219,6 +219,24 @@ impl ChainedPath {
         }
         Ok(())
     }
+
+    /// [`Self::inputs`] at each of the times `t` (s): rows of 2 into `out`.
+    pub fn inputs_at(&self, t: &[f64], out: &mut [f64]) -> Result<()> {
+        check_len("out", out, 2 * t.len())?;
+        for (&ti, o) in t.iter().zip(out.chunks_exact_mut(2)) {
+            o.copy_from_slice(&self.inputs(ti)?);
+        }
+        Ok(())
+    }
+
+    /// [`Self::state`] at each of the times `t` (s): rows of n into `out`.
+    pub fn states_at(&self, t: &[f64], out: &mut [f64]) -> Result<()> {
+        check_len("out", out, self.dim * t.len())?;
+        for (&ti, z) in t.iter().zip(out.chunks_exact_mut(self.dim)) {
+            self.state(ti, z)?;
+        }
+        Ok(())
+    }
 }
 
 /// The chained system driven from `z0` by u₁ = a sin ωt, u₂ = b cos(kωt) for `duration` s, with

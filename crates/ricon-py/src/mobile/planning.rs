@@ -1,64 +1,29 @@
-//! `ricon.mobile.planning`: chained forms, steering of chained systems, cubic spirals, Dubins and
-//! Reeds–Shepp paths.
+//! `ricon.mobile.planning` (core `ricon::mobile::planning`): chained forms, steering of
+//! chained systems, cubic spirals, Dubins and Reeds–Shepp paths.
 
-use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
 use pyo3::types::PyType;
 use ricon::mobile::planning::{
-    self as plan, ChainedForm, OnAxleTrailers, SegmentPath, Steer, Unicycle,
+    self as plan, ChainedForm, OnAxleTrailers, PlanarPath, SegmentPath, Steer, Unicycle,
 };
 use ricon::mobile::Car;
 
-use crate::convert::{input, small_vector, vec_array};
+use super::{along, pose};
+use crate::convert::{small_vector, vector};
 use crate::errors::{raise, IntoPy};
 
-/// Evaluate `f` (one value of `width` numbers) at a scalar s → (width,), or at an array of s →
-/// (N, width); a width of 1 gives a scalar or (N,).
-pub(crate) fn along<'py, const W: usize>(
-    py: Python<'py>,
-    s: &Bound<'py, PyAny>,
-    name: &str,
-    f: impl Fn(f64) -> ricon::Result<[f64; W]>,
-) -> PyResult<Bound<'py, PyAny>> {
-    if let Ok(x) = s.extract::<f64>() {
-        let v = f(x).py_err()?;
-        return if W == 1 {
-            Ok(v[0].into_pyobject(py)?.into_any())
-        } else {
-            Ok(vec_array(py, v.to_vec(), &[W])?.into_bound(py))
-        };
+/// The planned path `path` (a SpiralPath or SegmentPath) as the core's planar path.
+pub(super) fn planned<'a>(path: &'a Bound<'_, PyAny>) -> PyResult<&'a dyn PlanarPath> {
+    if let Ok(p) = path.cast::<PySegmentPath>() {
+        return Ok(&p.get().inner);
     }
-    let a = input(s, name)?;
-    if a.ndim() != 1 {
-        return Err(raise(
-            "ShapeError",
-            format!(
-                "{name}: expected a number or a vector (N,), got shape {:?}",
-                a.shape()
-            ),
-        ));
+    if let Ok(p) = path.cast::<PySpiralPath>() {
+        return Ok(&p.get().inner);
     }
-    let xs = a.as_slice()?;
-    let mut out = Vec::with_capacity(xs.len() * W);
-    for &x in xs {
-        out.extend_from_slice(&f(x).py_err()?);
-    }
-    let dims = if W == 1 {
-        vec![xs.len()]
-    } else {
-        vec![xs.len(), W]
-    };
-    Ok(vec_array(py, out, &dims)?.into_bound(py))
-}
-
-pub(crate) fn read_pose(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; 3]> {
-    let v = small_vector(obj, name, 3)?;
-    Ok([v[0], v[1], v[2]])
-}
-
-/// An arc-length check shared by the paths: s finite (it is clamped to [0, L]).
-fn finite(s: f64) -> ricon::Result<f64> {
-    ricon::error::check_finite("s", &[s]).map(|_| s)
+    Err(raise(
+        "ArgumentError",
+        "path: expected a SpiralPath or SegmentPath, or postures (N, 3) with curvature=".into(),
+    ))
 }
 
 /// A Kanayama–Hartman path of cubic spirals (heading cubic, curvature quadratic and zero at
@@ -87,7 +52,7 @@ impl PySpiralPath {
 
     /// Pose [x, y, θ] at arc length s (a number, or (N,) → (N, 3)); s is clamped to [0, L].
     fn pose<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        along(py, s, "s", |s| Ok(self.inner.pose(finite(s)?)))
+        along(py, s, "s", 3, |s, out| self.inner.poses(s, out))
     }
 
     /// Curvature κ(s) (1/m).
@@ -96,7 +61,7 @@ impl PySpiralPath {
         py: Python<'py>,
         s: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        along(py, s, "s", |s| Ok([self.inner.curvature(finite(s)?)]))
+        along(py, s, "s", 1, |s, out| self.inner.curvatures(s, out))
     }
 
     /// dκ/ds (1/m²).
@@ -105,7 +70,7 @@ impl PySpiralPath {
         py: Python<'py>,
         s: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        along(py, s, "s", |s| Ok([self.inner.curvature_rate(finite(s)?)]))
+        along(py, s, "s", 1, |s, out| self.inner.curvature_rates(s, out))
     }
 
     fn __repr__(&self) -> String {
@@ -121,14 +86,7 @@ impl PySpiralPath {
 /// "LSR" ("L+S-R+" with gears in `word_with_gears`), `segments` as (steer, signed length).
 #[pyclass(name = "SegmentPath", module = "ricon.mobile.planning", frozen)]
 pub struct PySegmentPath {
-    inner: SegmentPath,
-}
-
-impl PySegmentPath {
-    /// Whether any segment is driven backwards.
-    pub(crate) fn reverses(&self) -> bool {
-        self.inner.segments().iter().any(|g| g.length < 0.0)
-    }
+    pub(super) inner: SegmentPath,
 }
 
 #[pymethods]
@@ -175,7 +133,7 @@ impl PySegmentPath {
 
     /// Pose at path length s (distance travelled, forwards or backwards; clamped to [0, L]).
     fn pose<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        along(py, s, "s", |s| Ok(self.inner.pose(finite(s)?)))
+        along(py, s, "s", 3, |s, out| self.inner.poses(s, out))
     }
 
     /// Signed curvature at s: ±1/radius on arcs (left positive), 0 on lines.
@@ -184,7 +142,7 @@ impl PySegmentPath {
         py: Python<'py>,
         s: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        along(py, s, "s", |s| Ok([self.inner.curvature(finite(s)?)]))
+        along(py, s, "s", 1, |s, out| self.inner.curvatures(s, out))
     }
 
     fn __repr__(&self) -> String {
@@ -204,12 +162,7 @@ pub fn dubins(
     goal: &Bound<'_, PyAny>,
     radius: f64,
 ) -> PyResult<PySegmentPath> {
-    let d = plan::dubins(
-        &read_pose(start, "start")?,
-        &read_pose(goal, "goal")?,
-        radius,
-    )
-    .py_err()?;
+    let d = plan::dubins(&pose(start, "start")?, &pose(goal, "goal")?, radius).py_err()?;
     Ok(PySegmentPath { inner: d.path })
 }
 
@@ -220,12 +173,7 @@ pub fn reeds_shepp(
     goal: &Bound<'_, PyAny>,
     radius: f64,
 ) -> PyResult<PySegmentPath> {
-    let p = plan::reeds_shepp(
-        &read_pose(start, "start")?,
-        &read_pose(goal, "goal")?,
-        radius,
-    )
-    .py_err()?;
+    let p = plan::reeds_shepp(&pose(start, "start")?, &pose(goal, "goal")?, radius).py_err()?;
     Ok(PySegmentPath { inner: p })
 }
 
@@ -233,7 +181,7 @@ pub fn reeds_shepp(
 /// postures, two symmetric pairs through an intermediate posture otherwise.
 #[pyfunction]
 pub fn cubic_spiral(start: &Bound<'_, PyAny>, goal: &Bound<'_, PyAny>) -> PyResult<PySpiralPath> {
-    let p = plan::cubic_spiral(&read_pose(start, "start")?, &read_pose(goal, "goal")?).py_err()?;
+    let p = plan::cubic_spiral(&pose(start, "start")?, &pose(goal, "goal")?).py_err()?;
     Ok(PySpiralPath { inner: p })
 }
 
@@ -255,26 +203,16 @@ impl PyChainedPath {
         self.inner.duration()
     }
 
+    /// The chained inputs (u₁, u₂) at time t (a number, or (N,) → (N, 2)).
     fn inputs<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        along(py, t, "t", |t| self.inner.inputs(t))
+        along(py, t, "t", 2, |t, out| self.inner.inputs_at(t, out))
     }
 
+    /// The chained state z at time t (a number, or (N,) → (N, n)).
     fn state<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let n = self.inner.dim();
-        let one = |t: f64| -> ricon::Result<Vec<f64>> {
-            let mut z = vec![0.0; n];
-            self.inner.state(t, &mut z)?;
-            Ok(z)
-        };
-        if let Ok(x) = t.extract::<f64>() {
-            return Ok(vec_array(py, one(x).py_err()?, &[n])?.into_bound(py));
-        }
-        let ts = crate::convert::vector(t, "t")?;
-        let mut out = Vec::with_capacity(ts.len() * n);
-        for &x in &ts {
-            out.extend(one(x).py_err()?);
-        }
-        Ok(vec_array(py, out, &[ts.len(), n])?.into_bound(py))
+        along(py, t, "t", self.inner.dim(), |t, out| {
+            self.inner.states_at(t, out)
+        })
     }
 
     fn __repr__(&self) -> String {
@@ -296,10 +234,7 @@ pub fn steer_sinusoids(
     stage_time: f64,
     amplitude: f64,
 ) -> PyResult<PyChainedPath> {
-    let (a, b) = (
-        crate::convert::vector(z0, "z0")?,
-        crate::convert::vector(z1, "z1")?,
-    );
+    let (a, b) = (vector(z0, "z0")?, vector(z1, "z1")?);
     let inner = plan::steer_sinusoids(&a, &b, stage_time, amplitude).py_err()?;
     Ok(PyChainedPath { inner })
 }
@@ -311,10 +246,7 @@ pub fn steer_polynomial(
     z1: &Bound<'_, PyAny>,
     duration: f64,
 ) -> PyResult<PyChainedPath> {
-    let (a, b) = (
-        crate::convert::vector(z0, "z0")?,
-        crate::convert::vector(z1, "z1")?,
-    );
+    let (a, b) = (vector(z0, "z0")?, vector(z1, "z1")?);
     let inner = plan::steer_polynomial(&a, &b, duration).py_err()?;
     Ok(PyChainedPath { inner })
 }
@@ -330,7 +262,7 @@ pub fn sinusoid_inputs(
     duration: f64,
     harmonic: usize,
 ) -> PyResult<PyChainedPath> {
-    let z0 = crate::convert::vector(z0, "z0")?;
+    let z0 = vector(z0, "z0")?;
     let inner = plan::sinusoid_inputs(&z0, [a, b], omega, harmonic, duration).py_err()?;
     Ok(PyChainedPath { inner })
 }
@@ -388,7 +320,7 @@ impl PyChainedForm {
     }
     #[classmethod]
     fn trailers(_cls: &Bound<'_, PyType>, hitches: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let h = crate::convert::vector(hitches, "hitches")?;
+        let h = vector(hitches, "hitches")?;
         Ok(PyChainedForm {
             form: Form::Trailers(OnAxleTrailers::new(&h).py_err()?),
         })

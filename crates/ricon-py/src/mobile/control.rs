@@ -1,30 +1,31 @@
-//! `ricon.mobile.control`: controllers of wheeled robots, and their closed loops in Rust.
+//! `ricon.mobile.control` (core `ricon::mobile::control`): controllers of wheeled robots, run
+//! by the closed loops of `sim.rs`.
 
 use std::sync::{Arc, Mutex};
 
-use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
 use ricon::mobile::control::{
     self as mc, Backstepping, Car, PathFollower, SampledPath, SamsonLaw, TrailerController,
     UnicycleController,
 };
 use ricon::mobile::planning::OnAxleTrailers;
-use ricon::mobile::sim::{self as ms, MobileReference};
 use ricon::mobile::ReducedModel;
 
-use crate::convert::{input, vec_array};
+use super::dynamics::PyMobileDynamics;
+use super::planning::planned;
+use super::pose;
+use super::trailer::PyTractorTrailer;
+use crate::convert::{rows, vector};
 use crate::errors::{raise, IntoPy};
-use crate::mobile::{PyMobileDynamics, PyTractorTrailer};
-use crate::mobile_planning::read_pose;
 
-type Model = Arc<dyn ReducedModel + Send + Sync>;
+/// The reduced dynamics a backstepping controller holds (shared with `MobileDynamics`).
+pub(super) type Model = Arc<dyn ReducedModel + Send + Sync>;
 
 /// A kinematic unicycle controller (commands [v, ω]) run by `ricon.sim.simulate_unicycle`:
 /// made by `Kanayama` or `PolarPosture`.
 #[pyclass(name = "UnicycleController", module = "ricon.mobile.control", frozen)]
 pub struct PyUnicycleController {
-    inner: Mutex<Box<dyn UnicycleController>>,
+    pub(super) inner: Mutex<Box<dyn UnicycleController>>,
     name: &'static str,
 }
 
@@ -40,8 +41,8 @@ impl PyUnicycleController {
         v_r: f64,
         omega_r: f64,
     ) -> PyResult<[f64; 2]> {
-        let p = read_pose(pose, "pose")?;
-        let r = mc::RefPoint::new(read_pose(reference, "reference")?, v_r, omega_r);
+        let p = super::pose(pose, "pose")?;
+        let r = mc::RefPoint::new(super::pose(reference, "reference")?, v_r, omega_r);
         let mut out = [0.0; 2];
         self.inner
             .lock()
@@ -112,8 +113,8 @@ pub fn polar_posture(
 /// `PurePursuit` or `Stanley`; run it with `ricon.sim.simulate_car`.
 #[pyclass(name = "PathFollower", module = "ricon.mobile.control", frozen)]
 pub struct PyPathFollower {
-    inner: Mutex<Box<dyn PathFollower>>,
-    car: Car,
+    pub(super) inner: Mutex<Box<dyn PathFollower>>,
+    pub(super) car: Car,
     name: &'static str,
 }
 
@@ -121,7 +122,7 @@ pub struct PyPathFollower {
 impl PyPathFollower {
     /// The steering angle φ for the rear-axle `pose` at speed v ≥ 0.
     fn step(&self, pose: &Bound<'_, PyAny>, v: f64) -> PyResult<f64> {
-        let p = read_pose(pose, "pose")?;
+        let p = super::pose(pose, "pose")?;
         self.inner
             .lock()
             .expect("follower lock")
@@ -145,61 +146,18 @@ impl PyPathFollower {
     }
 }
 
-/// The path as sampled postures (N, 3) and curvatures (N,), or an object with `length`, `pose(s)`
-/// and `curvature(s)` (a SpiralPath or SegmentPath) sampled every `step` metres.
+/// The path as sampled postures (N, 3) with their `curvature` (N,), or a planned path (a
+/// SpiralPath or SegmentPath) sampled every `step` metres.
 fn sampled_path(
     path: &Bound<'_, PyAny>,
     curvature: Option<&Bound<'_, PyAny>>,
     step: f64,
 ) -> PyResult<SampledPath> {
     if let Some(k) = curvature {
-        let poses = input(path, "path")?;
-        if poses.ndim() != 2 || poses.shape()[1] != 3 {
-            return Err(raise(
-                "ShapeError",
-                format!("path: expected postures (N, 3), got {:?}", poses.shape()),
-            ));
-        }
-        let k = crate::convert::vector(k, "curvature")?;
-        return SampledPath::new(poses.as_slice()?, &k).py_err();
+        let (poses, _) = rows(path, "path", 3)?;
+        return SampledPath::new(&poses, &vector(k, "curvature")?).py_err();
     }
-    if !(step.is_finite() && step > 0.0) {
-        return Err(raise(
-            "ArgumentError",
-            format!("step: expected a length > 0 m, got {step}"),
-        ));
-    }
-    let not_a_path = |_| {
-        raise(
-            "ArgumentError",
-            "path: expected a SpiralPath or SegmentPath, or postures (N, 3) with curvature=".into(),
-        )
-    };
-    if let Ok(p) = path.cast::<crate::mobile_planning::PySegmentPath>() {
-        if p.get().reverses() {
-            return Err(raise(
-                "ArgumentError",
-                "path: the followers drive forwards; this path has reverse segments (split it at its cusps)"
-                    .into(),
-            ));
-        }
-    }
-    let length: f64 = path
-        .getattr("length")
-        .and_then(|l| l.extract())
-        .map_err(not_a_path)?;
-    let samples = ((length / step).ceil() as usize).clamp(2, 1_000_000) + 1;
-    let s: Vec<f64> = (0..samples)
-        .map(|i| length * i as f64 / (samples - 1) as f64)
-        .collect();
-    let py = path.py();
-    let s_arr = numpy::PyArray1::from_vec(py, s);
-    let poses = input(&path.call_method1("pose", (&s_arr,))?, "path.pose(s)")?;
-    let kappa = crate::convert::vector(
-        &path.call_method1("curvature", (&s_arr,))?,
-        "path.curvature(s)",
-    )?;
-    SampledPath::new(poses.as_slice()?, &kappa).py_err()
+    SampledPath::from_path(planned(path)?, step).py_err()
 }
 
 fn follower(f: impl PathFollower + 'static, car: Car, name: &'static str) -> PyPathFollower {
@@ -292,7 +250,7 @@ pub fn stanley(
 /// `ChainedLineFollower` or `ChainedStabiliser`; run it with `ricon.sim.simulate_trailer`.
 #[pyclass(name = "TrailerController", module = "ricon.mobile.control", frozen)]
 pub struct PyTrailerController {
-    inner: Mutex<Box<dyn TrailerController>>,
+    pub(super) inner: Mutex<Box<dyn TrailerController>>,
     name: &'static str,
 }
 
@@ -300,7 +258,7 @@ pub struct PyTrailerController {
 impl PyTrailerController {
     /// [v₀, ω₀] for the state [x, y, θ₀ … θₙ].
     fn step(&self, state: &Bound<'_, PyAny>) -> PyResult<[f64; 2]> {
-        let x = crate::convert::vector(state, "state")?;
+        let x = vector(state, "state")?;
         self.inner
             .lock()
             .expect("controller lock")
@@ -325,7 +283,7 @@ pub fn chained_line_follower(
     jackknife: f64,
 ) -> PyResult<PyTrailerController> {
     let form = OnAxleTrailers::of(&trailer.inner).py_err()?;
-    let line = read_pose(line, "line")?;
+    let line = pose(line, "line")?;
     let c = mc::ChainedPathFollower::new(form, line, speed, rate, jackknife).py_err()?;
     Ok(PyTrailerController {
         inner: Mutex::new(Box::new(c)),
@@ -369,7 +327,7 @@ pub fn chained_stabiliser(
     jackknife: f64,
 ) -> PyResult<PyTrailerController> {
     let form = OnAxleTrailers::of(&trailer.inner).py_err()?;
-    let goal = read_pose(goal, "goal")?;
+    let goal = pose(goal, "goal")?;
     let c = mc::ChainedStabiliser::new(form, goal, k, rate, tolerance, jackknife).py_err()?;
     Ok(PyTrailerController {
         inner: Mutex::new(Box::new(c)),
@@ -382,7 +340,7 @@ pub fn chained_stabiliser(
 /// torque with velocity-loop gains k4 = (k_v, k_ω).
 #[pyclass(name = "Backstepping", module = "ricon.mobile.control", frozen)]
 pub struct PyBackstepping {
-    inner: Mutex<Backstepping<Model>>,
+    pub(super) inner: Mutex<Backstepping<Model>>,
 }
 
 #[pymethods]
@@ -412,184 +370,11 @@ impl PyBackstepping {
     }
 }
 
-/// Samples of a closed mobile loop, one per step: t (K,), state (K, n), input (K, 2), error
-/// (K, 3) — [e_x, e_y, e_θ] in the robot frame for tracking, [s, d, θ̃] for a path follower,
-/// [y_n, θ_n, max hitch angle] for a tractor–trailer — lyapunov (K,) where the law has one,
-/// and for the dynamic robot nu (K, 2) and velocity_error (K, 2) = v_c − ν.
-#[pyclass(name = "MobileRun", module = "ricon.sim", frozen, get_all)]
-pub struct PyMobileRun {
-    t: Py<PyAny>,
-    state: Py<PyAny>,
-    input: Py<PyAny>,
-    error: Py<PyAny>,
-    lyapunov: Py<PyAny>,
-    nu: Py<PyAny>,
-    velocity_error: Py<PyAny>,
-}
-
-#[pymethods]
-impl PyMobileRun {
-    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
-        Ok(format!("MobileRun({} samples)", self.t.bind(py).len()?))
-    }
-}
-
-impl PyMobileRun {
-    fn new(py: Python<'_>, r: ms::MobileRun) -> PyResult<Self> {
-        let k = r.t.len();
-        let width = r.state.len().checked_div(k).unwrap_or(0);
-        let pairs = |v: Vec<f64>| {
-            let rows = v.len() / 2;
-            vec_array(py, v, &[rows, 2])
-        };
-        Ok(PyMobileRun {
-            t: vec_array(py, r.t, &[k])?,
-            state: vec_array(py, r.state, &[k, width])?,
-            input: pairs(r.input)?,
-            error: vec_array(py, r.error, &[k, 3])?,
-            lyapunov: vec_array(py, r.lyapunov.clone(), &[r.lyapunov.len()])?,
-            nu: pairs(r.nu)?,
-            velocity_error: pairs(r.velocity_error)?,
-        })
-    }
-}
-
-/// A reference (pose (K, 3), v (K,), omega (K,)[, accel (K, 2)]) as arrays.
-struct Reference {
-    pose: Vec<f64>,
-    v: Vec<f64>,
-    omega: Vec<f64>,
-    accel: Option<Vec<f64>>,
-}
-
-impl Reference {
-    fn parse(obj: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let parts: Vec<Bound<'_, PyAny>> = match obj.cast::<PyTuple>() {
-            Ok(t) => t.iter().collect(),
-            Err(_) => obj.try_iter()?.collect::<PyResult<_>>()?,
-        };
-        if !(3..=4).contains(&parts.len()) {
-            return Err(raise(
-                "ArgumentError",
-                format!(
-                    "reference: expected (pose, v, omega) or (pose, v, omega, accel), got {} parts",
-                    parts.len()
-                ),
-            ));
-        }
-        let flat = |o: &Bound<'_, PyAny>, name: &str| -> PyResult<Vec<f64>> {
-            Ok(input(o, name)?.as_slice()?.to_vec())
-        };
-        Ok(Reference {
-            pose: flat(&parts[0], "reference pose")?,
-            v: flat(&parts[1], "reference v")?,
-            omega: flat(&parts[2], "reference omega")?,
-            accel: match parts.get(3) {
-                Some(a) => Some(flat(a, "reference accel")?),
-                None => None,
-            },
-        })
-    }
-
-    fn view(&self) -> MobileReference<'_> {
-        MobileReference {
-            pose: &self.pose,
-            v: &self.v,
-            omega: &self.omega,
-            accel: self.accel.as_deref(),
-        }
-    }
-}
-
-/// Run a unicycle controller from `pose0` along `reference` = (pose (K, 3), v (K,), omega (K,)
-/// [, accel (K, 2)]) sampled every `dt`, the kinematic unicycle integrated by RK4 in Rust.
-#[pyfunction]
-pub fn simulate_unicycle(
-    py: Python<'_>,
-    controller: &PyUnicycleController,
-    reference: &Bound<'_, PyAny>,
-    pose0: &Bound<'_, PyAny>,
-    dt: f64,
-) -> PyResult<PyMobileRun> {
-    let r = Reference::parse(reference)?;
-    let p0 = read_pose(pose0, "pose0")?;
-    let mut guard = controller.inner.lock().expect("controller lock");
-    let c: &mut dyn UnicycleController = &mut **guard;
-    let run = py
-        .detach(|| ms::simulate_unicycle(c, &r.view(), &p0, dt))
-        .py_err()?;
-    PyMobileRun::new(py, run)
-}
-
-/// Run a car path follower from the rear-axle `pose0` at constant `speed` for `steps` steps.
-#[pyfunction]
-pub fn simulate_car(
-    py: Python<'_>,
-    follower: &PyPathFollower,
-    speed: f64,
-    pose0: &Bound<'_, PyAny>,
-    steps: usize,
-    dt: f64,
-) -> PyResult<PyMobileRun> {
-    let p0 = read_pose(pose0, "pose0")?;
-    let car = follower.car;
-    let mut guard = follower.inner.lock().expect("follower lock");
-    let f: &mut dyn PathFollower = &mut **guard;
-    let run = py
-        .detach(|| ms::simulate_car(f, &car, speed, &p0, steps, dt))
-        .py_err()?;
-    PyMobileRun::new(py, run)
-}
-
-/// Run a tractor–trailer controller on `trailer` from `state0` = [x, y, θ₀ … θₙ].
-#[pyfunction]
-pub fn simulate_trailer(
-    py: Python<'_>,
-    controller: &PyTrailerController,
-    trailer: &PyTractorTrailer,
-    state0: &Bound<'_, PyAny>,
-    steps: usize,
-    dt: f64,
-) -> PyResult<PyMobileRun> {
-    let x0 = crate::convert::vector(state0, "state0")?;
-    let mut guard = controller.inner.lock().expect("controller lock");
-    let c: &mut dyn TrailerController = &mut **guard;
-    let model = &trailer.inner;
-    let run = py
-        .detach(|| ms::simulate_trailer(c, model, &x0, steps, dt))
-        .py_err()?;
-    PyMobileRun::new(py, run)
-}
-
-/// Run the backstepping controller on the reduced dynamics `plant` from (q0, nu0) along
-/// `reference` (as for `simulate_unicycle`).
-#[pyfunction]
-pub fn simulate_dynamic(
-    py: Python<'_>,
-    controller: &PyBackstepping,
-    plant: &PyMobileDynamics,
-    reference: &Bound<'_, PyAny>,
-    q0: &Bound<'_, PyAny>,
-    nu0: (f64, f64),
-    dt: f64,
-) -> PyResult<PyMobileRun> {
-    let r = Reference::parse(reference)?;
-    let q0 = crate::convert::vector(q0, "q0")?;
-    let mut guard = controller.inner.lock().expect("controller lock");
-    let c: &mut Backstepping<Model> = &mut guard;
-    let model = plant.inner.clone();
-    let run = py
-        .detach(|| ms::simulate_dynamic(c, &model, &r.view(), &q0, &[nu0.0, nu0.1], dt))
-        .py_err()?;
-    PyMobileRun::new(py, run)
-}
-
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyUnicycleController>()?;
     m.add_class::<PyPathFollower>()?;
     m.add_class::<PyTrailerController>()?;
     m.add_class::<PyBackstepping>()?;
-    m.add_class::<PyMobileRun>()?;
     for f in [
         wrap_pyfunction!(kanayama, m)?,
         wrap_pyfunction!(polar_posture, m)?,
@@ -599,10 +384,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(chained_line_follower, m)?,
         wrap_pyfunction!(chained_path_follower, m)?,
         wrap_pyfunction!(chained_stabiliser, m)?,
-        wrap_pyfunction!(simulate_unicycle, m)?,
-        wrap_pyfunction!(simulate_car, m)?,
-        wrap_pyfunction!(simulate_trailer, m)?,
-        wrap_pyfunction!(simulate_dynamic, m)?,
     ] {
         m.add_function(f)?;
     }
