@@ -74,13 +74,7 @@ def robot_top_view(
 
 def trailer_top_view(ax: Any, state: np.ndarray, hitches: list[float], half_track: float) -> None:
     """Draw a tractor and its on-axle trailers from the state [x, y, θ0 … θn]."""
-    x, y = state[0], state[1]
-    points = [(x, y)]
-    for i, d in enumerate(hitches):
-        x -= d * np.cos(state[3 + i])
-        y -= d * np.sin(state[3 + i])
-        points.append((x, y))
-    points = np.array(points)
+    points = mobile.TractorTrailer(list(hitches), half_track).axles(state)
     ax.plot(points[:, 0], points[:, 1], "k-", lw=1.0)
     for (px, py), th in zip(points, state[2:], strict=True):
         n = np.array([-np.sin(th), np.cos(th)]) * half_track

@@ -1,6 +1,8 @@
-//! Closed loops of wheeled mobile robots, entirely in Rust (SCOPE 6.8–6.11).
+//! Simulation of wheeled mobile robots, entirely in Rust (SCOPE 4.5, 6.8–6.11): the reduced
+//! dynamics under held inputs ([`simulate`]), recording the kinetic energy and the constraint
+//! residual, and the closed loops of the mobile controllers.
 //!
-//! As for the arm, the controller is sampled once per step of length `dt` and its command held
+//! In the closed loops, as for the arm, the controller is sampled once per step of length `dt` and its command held
 //! over the step while the plant is integrated by classical fixed-step RK4: the kinematic
 //! unicycle ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω; the kinematic car (rear axle) with θ̇ = v tan φ / L;
 //! the tractor with on-axle trailers of [`TractorTrailer::rates`]; and the reduced dynamics of a

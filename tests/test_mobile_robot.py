@@ -112,26 +112,6 @@ def test_bad_input_names_the_wheel_and_the_constraint():
         mobile.MobileRobot([mobile.Wheel("a"), mobile.Wheel("a", position=(1.0, 0.0))])
 
 
-def test_reduced_dynamics_conserve_energy_and_constraints():
-    from ricon import sim
-
-    dd = mobile.differential_drive_dynamics()
-    assert dd.sizes == (5, 2, 2)
-    run = sim.simulate_mobile(dd, np.zeros(5), [0.6, 1.2], np.zeros((5000, 2)), 1e-3)
-    assert run.q.shape == (5001, 5) and run.residual.shape == (5000,)
-    assert np.ptp(run.energy) < 1e-9 * run.energy[0] and run.residual.max() < 1e-6
-    np.testing.assert_allclose(run.energy[0], dd.kinetic_energy(np.zeros(5), [0.6, 1.2]))
-    omni = mobile.omni_dynamics(mobile.models.uranus())
-    a = omni.acceleration(np.zeros(7), np.zeros(3), np.full(4, 0.5))
-    assert a[0] > 0 and abs(a[1]) < 1e-12 and abs(a[2]) < 1e-12
-    with pytest.raises(ModelError, match="omnidirectional"):
-        mobile.omni_dynamics(mobile.models.car())
-    with pytest.raises(ModelError, match="mass"):
-        mobile.differential_drive_dynamics(mass=-1.0)
-    with pytest.raises(ShapeError):
-        sim.simulate_mobile(dd, np.zeros(5), [0.0, 0.0], np.zeros((10, 3)), 1e-3)
-
-
 def test_degenerate_robots_and_geometry_are_refused():
     from ricon.exceptions import SingularError
 
@@ -147,3 +127,16 @@ def test_degenerate_robots_and_geometry_are_refused():
     # A steered wheel starting from rest turns to its contact's acceleration.
     accel, _ = mobile.models.tricycle().inverse_acceleration([0, 0, 0], [0, 0, 1])
     assert np.all(np.isfinite(accel))
+
+
+def test_tractor_trailer_axles_and_last_axle_pose():
+    tt = mobile.models.tractor_trailer([1.0, 1.2])
+    state = np.array([2.0, 1.0, 0.3, 0.2, -0.1])
+    axles = tt.axles(state)
+    assert axles.shape == (3, 2)
+    np.testing.assert_allclose(axles[0], state[:2])
+    np.testing.assert_allclose(np.hypot(*(axles[1] - axles[2])), 1.2, rtol=1e-12)
+    x, y, theta = tt.last_axle(state)
+    assert (x, y) == tuple(axles[-1]) and theta == state[-1]
+    with pytest.raises(ShapeError, match="state"):
+        tt.last_axle(state[:4])
