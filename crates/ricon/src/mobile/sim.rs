@@ -18,9 +18,8 @@ use super::control::{
     UnicycleController,
 };
 use super::dynamics::{kinetic_energy, reduced_acceleration, ReducedData, ReducedModel};
-use super::trailer::TractorTrailer;
+use super::trailer::{hitch_angles, TractorTrailer};
 use crate::error::{check_time_step, check_vector, Error, Result};
-use crate::spatial::wrap;
 
 /// A reference sampled once per step: K rows of posture [x, y, θ], K speeds v_r, K turn rates
 /// ω_r, and optionally K rows of their rates [v̇_r, ω̇_r] (zero when absent).
@@ -269,10 +268,7 @@ pub fn simulate_trailer(
         let t = k as f64 * dt;
         let u = controller.step(&state).map_err(|e| diverged(t, e))?;
         let z = controller.chained();
-        let hitch = state[2..]
-            .windows(2)
-            .map(|w| wrap(w[0] - w[1]).abs())
-            .fold(0.0, f64::max);
+        let hitch = hitch_angles(&state[2..]).map(f64::abs).fold(0.0, f64::max);
         out.record(t, &state, u, [z[n + 2], z[n + 1].atan(), hitch]);
         rk4.advance(&mut state, dt, t + dt, |x, dx| {
             model.rates(x, u[0], u[1], dx, &mut speeds)

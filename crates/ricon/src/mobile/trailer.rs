@@ -5,6 +5,7 @@
 //! along its heading θᵢ.
 
 use crate::error::{check_len, check_vector, Error, Result};
+use crate::spatial::wrap;
 
 /// A tractor with n on-axle trailers: its state is [x, y, θ₀, θ₁ … θₙ], the tractor's axle
 /// midpoint (m) and every body's heading (rad).
@@ -134,4 +135,9 @@ pub(crate) fn axles<'a>(
 /// The last axle midpoint of [`axles`].
 pub(crate) fn last_axle(hitches: &[f64], state: &[f64]) -> [f64; 2] {
     axles(hitches, state).last().expect("the tractor's axle")
+}
+
+/// The hitch angles θᵢ₋₁ − θᵢ (rad, wrapped to [−π, π)) of the headings [θ₀ … θₙ].
+pub(crate) fn hitch_angles(headings: &[f64]) -> impl Iterator<Item = f64> + '_ {
+    headings.windows(2).map(|w| wrap(w[0] - w[1]))
 }

@@ -34,6 +34,7 @@ use nalgebra::DMatrix;
 use super::path::SampledPath;
 use crate::error::{check_positive, check_vector, invalid, Error, Result};
 use crate::mobile::planning::{ChainedForm, OnAxleTrailers, MAX_TRAILERS};
+use crate::mobile::trailer::hitch_angles;
 use crate::spatial::wrap;
 
 /// A tractor–trailer controller: tractor inputs (v₀, ω₀) for the state [x, y, θ₀, θ₁ … θₙ].
@@ -47,10 +48,8 @@ pub trait TrailerController: Send {
 /// The first hitch i (1-based) of `state` = [x, y, θ₀ … θₙ] with |θᵢ₋₁ − θᵢ| ≥ `limit` (rad),
 /// if any.
 pub fn jackknifed(state: &[f64], limit: f64) -> Option<usize> {
-    let headings = state.get(2..)?;
-    headings
-        .windows(2)
-        .position(|w| wrap(w[0] - w[1]).abs() >= limit)
+    hitch_angles(state.get(2..)?)
+        .position(|a| a.abs() >= limit)
         .map(|i| i + 1)
 }
 
