@@ -344,7 +344,7 @@ fn batches_name_their_row_and_dead_reckoning_integrates_the_sensed_twists() {
         &sensed,
         &[0.0, 2.0, 3.0],
         &[0.0; 3],
-        &[],
+        &steering,
         &mut poses,
         &mut residual,
     )

@@ -10,7 +10,8 @@ robot axes (m/s, rad/s); poses are ``[x, y, theta]`` in the floor frame.
   needs sideways sliding raises ``ArgumentError`` naming the wheel), ``sensed_forward(sensed)``
   (least-squares body velocity and the slip residual), ``inverse_acceleration``, ``composite``,
   ``dead_reckoning``, and the ``mobility``/``steerability`` degrees of Campion et al. (1996).
-- :class:`TractorTrailer` — on-axle hitched trailers.
+- :class:`TractorTrailer` — on-axle hitched trailers: state and wheel rates, every axle's
+  midpoint (``axles``) and the last axle's pose (``last_axle``).
 - Dynamics (SCOPE 4.5): ``differential_drive_dynamics(...)`` (centre of mass off the axle) and
   ``omni_dynamics(robot, ...)`` give a :class:`MobileDynamics`, the Lagrange–d'Alembert equations
   reduced with a null-space basis S(q): SᵀMS·ν̇ + Sᵀ(MṠν + V) = SᵀBτ; ``ricon.sim.simulate_mobile``
