@@ -17,8 +17,7 @@ use std::f64::consts::TAU;
 
 use nalgebra::{DMatrix, DVector};
 
-use super::invalid;
-use crate::error::{check_len, check_vector, Error, Result};
+use crate::error::{check_len, check_vector, invalid, Error, Result};
 
 /// Σ_{p,m} tᵖ (c_{p,m} cos mωt + s_{p,m} sin mωt) for p < `powers`, m < `harmonics`.
 #[derive(Debug, Clone, PartialEq)]
@@ -217,6 +216,24 @@ impl ChainedPath {
         let (stage, tau) = self.locate(t)?;
         for (o, q) in z.iter_mut().zip(&stage.states) {
             *o = q.eval(tau, stage.omega);
+        }
+        Ok(())
+    }
+
+    /// [`Self::inputs`] at each of the times `t` (s): rows of 2 into `out`.
+    pub fn inputs_at(&self, t: &[f64], out: &mut [f64]) -> Result<()> {
+        check_len("out", out, 2 * t.len())?;
+        for (&ti, o) in t.iter().zip(out.chunks_exact_mut(2)) {
+            o.copy_from_slice(&self.inputs(ti)?);
+        }
+        Ok(())
+    }
+
+    /// [`Self::state`] at each of the times `t` (s): rows of n into `out`.
+    pub fn states_at(&self, t: &[f64], out: &mut [f64]) -> Result<()> {
+        check_len("out", out, self.dim * t.len())?;
+        for (&ti, z) in t.iter().zip(out.chunks_exact_mut(self.dim)) {
+            self.state(ti, z)?;
         }
         Ok(())
     }

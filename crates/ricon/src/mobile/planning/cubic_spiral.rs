@@ -24,8 +24,8 @@
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-use super::{invalid, wrap};
-use crate::error::{check_finite, check_len, check_vector, Result};
+use crate::error::{check_finite, check_len, check_vector, invalid, Result};
+use crate::spatial::wrap;
 
 /// One cubic spiral from `start` (pose [x, y, θ]) of `length` (m) and `deflection` α (rad).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -120,15 +120,12 @@ impl SpiralPath {
         p.curvature_rate(s)
     }
 
-    /// Poses at the arc lengths `s` (each finite) into `poses` (3 per length) and curvatures
-    /// into `curvatures` (one per length), without allocation.
-    pub fn sample(&self, s: &[f64], poses: &mut [f64], curvatures: &mut [f64]) -> Result<()> {
+    /// dκ/ds (1/m²) at the arc lengths `s` (each finite) into `rates`.
+    pub fn curvature_rates(&self, s: &[f64], rates: &mut [f64]) -> Result<()> {
         check_finite("s", s)?;
-        check_len("poses", poses, 3 * s.len())?;
-        check_len("curvatures", curvatures, s.len())?;
-        for ((si, out), k) in s.iter().zip(poses.chunks_exact_mut(3)).zip(curvatures) {
-            out.copy_from_slice(&self.pose(*si));
-            *k = self.curvature(*si);
+        check_len("rates", rates, s.len())?;
+        for (si, r) in s.iter().zip(rates) {
+            *r = self.curvature_rate(*si);
         }
         Ok(())
     }
