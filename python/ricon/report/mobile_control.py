@@ -160,19 +160,6 @@ def figure_eight_section(r: FigureEight, figure: str) -> tuple[Section, list[str
     return Section("Tracking a figure eight", text, figure), lines
 
 
-def last_axle(state: np.ndarray, hitches: list[float]) -> np.ndarray:
-    """The last trailer's axle midpoint from the state [x, y, θ₀ … θₙ] (tractor axle first).
-
-    Re-derived here only until the bindings offer the trailer geometry's own last axle."""
-    heads = state[3:]
-    return state[:2] - np.array(
-        [
-            sum(d * np.cos(h) for d, h in zip(hitches, heads, strict=True)),
-            sum(d * np.sin(h) for d, h in zip(hitches, heads, strict=True)),
-        ]
-    )
-
-
 @dataclass(frozen=True)
 class Trailers:
     """The 2-trailer following a cubic-spiral route and stabilised to the origin."""
@@ -184,7 +171,8 @@ class Trailers:
     @property
     def park_distance(self) -> float:
         """Distance of the last axle from the goal at the end of the parking run (m)."""
-        return float(np.hypot(*last_axle(self.park.state[-1], HITCHES)))
+        x, y, _ = mobile.TractorTrailer(HITCHES).last_axle(self.park.state[-1])
+        return float(np.hypot(x, y))
 
 
 def experiment_trailers() -> Trailers:
