@@ -1,7 +1,5 @@
 //! `ricon.Link`, `ricon.ArmModel` and `ricon.IKSolution`: serial arms from Python.
 
-use std::sync::Mutex;
-
 use nalgebra::{Dyn, Matrix3, Matrix4, Matrix6xX, OMatrix, Vector3, Vector6, U6};
 use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyAttributeError;
@@ -13,7 +11,7 @@ use ricon::arm::{
 };
 
 use crate::convert::{
-    batch_of, input, map_items, map_stacked, matrix4, output, small_vector, vec_array,
+    batch_of, input, map_items, map_stacked, matrix4, output, small_vector, vec_array, Workspace,
 };
 use crate::errors::{raise, IntoPy};
 use crate::transforms::{get4, put4};
@@ -234,14 +232,14 @@ impl PyLink {
 #[pyclass(name = "ArmModel", module = "ricon")]
 pub struct PyArmModel {
     pub(crate) model: ArmModel,
-    pub(crate) data: Mutex<ArmData>,
+    pub(crate) data: Workspace<ArmData>,
     /// The closed-form solver, or why this arm has none.
     ik: ricon::Result<Puma560Ik>,
 }
 
 impl PyArmModel {
     pub fn from_model(model: ArmModel) -> Self {
-        let data = Mutex::new(ArmData::new(&model));
+        let data = Workspace::new(ArmData::new(&model));
         let ik = Puma560Ik::new(&model);
         PyArmModel { model, data, ik }
     }
@@ -495,7 +493,6 @@ impl PyArmModel {
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let model = &self.model;
-        let mut guard = self.data.lock().expect("workspace lock");
         map_items(
             py,
             q,
@@ -503,7 +500,7 @@ impl PyArmModel {
             &self.dof_item(),
             &[4, 4],
             out,
-            Some(&mut *guard),
+            Some(&self.data),
             || ArmData::new(model),
             |data, q, t| {
                 put4(&arm::forward_kinematics(model, data, q)?, t);
@@ -564,7 +561,6 @@ impl PyArmModel {
         };
         let model = &self.model;
         let n = model.dof();
-        let mut guard = self.data.lock().expect("workspace lock");
         map_items(
             py,
             q,
@@ -572,7 +568,7 @@ impl PyArmModel {
             &[n],
             &[6, n],
             out,
-            Some(&mut *guard),
+            Some(&self.data),
             || ArmData::new(model),
             |data, q, y| {
                 let j = if paul {
@@ -596,13 +592,12 @@ impl PyArmModel {
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let model = &self.model;
         let n = model.dof();
-        let mut guard = self.data.lock().expect("workspace lock");
         map_stacked(
             py,
             &[(q, "q"), (qd, "qd")],
             n,
             &[6],
-            Some(&mut *guard),
+            Some(&self.data),
             || ArmData::new(model),
             |data, x, y| {
                 y.copy_from_slice(
@@ -631,7 +626,6 @@ impl PyArmModel {
             }
         };
         let model = &self.model;
-        let mut guard = self.data.lock().expect("workspace lock");
         let y = map_items(
             py,
             q,
@@ -639,7 +633,7 @@ impl PyArmModel {
             &self.dof_item(),
             &[],
             None,
-            Some(&mut *guard),
+            Some(&self.data),
             || ArmData::new(model),
             |data, q, y| {
                 y[0] = pick(&arm::manipulability(arm::jacobian(
@@ -690,9 +684,14 @@ impl PyArmModel {
                 )),
             };
         let (mut qd, mut next) = (vec![0.0; n], vec![0.0; n]);
-        let mut data = self.data.lock().expect("workspace lock");
+        let model = &self.model;
         let k = arm::ResolvedRate::new(dt, gains)
-            .and_then(|rr| rr.step(&self.model, &mut data, &q, &xdot, &mut qd, &mut next))
+            .and_then(|rr| {
+                self.data.with(
+                    || ArmData::new(model),
+                    |data| rr.step(model, data, &q, &xdot, &mut qd, &mut next),
+                )
+            })
             .py_err()?;
         Ok((PyArray1::from_vec(py, next), PyArray1::from_vec(py, qd), k))
     }
@@ -747,17 +746,20 @@ impl PyArmModel {
         let ta = input(t, "T")?;
         let Some(n) = batch_of("T", ta.shape(), &[4, 4])? else {
             let pose = get4(ta.as_slice()?);
-            let mut data = self.data.lock().expect("workspace lock");
+            let model = &self.model;
+            let fresh = || ArmData::new(model);
             return match config {
                 Some(c) => {
-                    let s = ik
-                        .solve(&self.model, &mut data, &pose, c, options)
+                    let s = self
+                        .data
+                        .with(fresh, |data| ik.solve(model, data, &pose, c, options))
                         .py_err()?;
                     Ok(solution(py, &s, options.residuals)?.into_any())
                 }
                 None => {
-                    let all = ik
-                        .solve_all(&self.model, &mut data, &pose, options)
+                    let all = self
+                        .data
+                        .with(fresh, |data| ik.solve_all(model, data, &pose, options))
                         .py_err()?;
                     let list: PyResult<Vec<_>> = all
                         .iter()

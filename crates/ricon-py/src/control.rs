@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use ricon::control::{self as ctl, ArmController, Setpoint};
 
 use crate::arm::PyArmModel;
-use crate::convert::{input, small_vector};
+use crate::convert::{input, lock, small_vector};
 use crate::errors::{raise, IntoPy};
 
 /// A controller built in Rust, shared behind a lock so Python can step it or hand it to the
@@ -63,17 +63,15 @@ impl PyController {
             qd: &v[3],
             qdd: &v[4],
         };
-        self.inner
-            .lock()
-            .expect("controller lock")
+        lock(py, &self.inner)
             .step(t, dt, &v[0], &v[1], &r, &mut tau)
             .py_err()?;
         Ok(PyArray1::from_vec(py, tau))
     }
 
     /// Forget integral state.
-    fn reset(&self) {
-        self.inner.lock().expect("controller lock").reset();
+    fn reset(&self, py: Python<'_>) {
+        lock(py, &self.inner).reset();
     }
 
     fn __repr__(&self) -> String {

@@ -1,6 +1,8 @@
 //! numpy arrays in and out: dtype and layout conversion, shape checks with the argument's name,
 //! `out=` arrays, and batch dispatch with the GIL released.
 
+use std::sync::{Mutex, MutexGuard, TryLockError};
+
 use nalgebra::Matrix4;
 use numpy::{
     PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyReadwriteArrayDyn,
@@ -8,12 +10,56 @@ use numpy::{
 };
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyFloat, PyInt};
 use ricon::batch::{map_indexed, map_rows};
 use ricon::error::ShapeText;
 
 use crate::errors::{raise, IntoPy};
 use crate::transforms::get4;
+
+/// The workspace an object keeps for its single calls, shared by every thread that calls it.
+///
+/// It is taken only on the calling thread with the GIL held and given back before any GIL release
+/// (batches make one workspace per worker instead), so no thread can wait for it while another
+/// that holds it waits for the GIL. A thread that finds it taken uses a fresh one; a panic that
+/// poisoned it leaves only scratch values behind, so the poison is cleared.
+pub struct Workspace<D>(Mutex<D>);
+
+impl<D> Workspace<D> {
+    pub fn new(data: D) -> Self {
+        Workspace(Mutex::new(data))
+    }
+
+    /// `f` on this workspace, or on `init()` when another call is using it.
+    pub fn with<R>(&self, init: impl FnOnce() -> D, f: impl FnOnce(&mut D) -> R) -> R {
+        match self.0.try_lock() {
+            Ok(mut data) => f(&mut data),
+            Err(TryLockError::Poisoned(poisoned)) => {
+                self.0.clear_poison();
+                f(&mut poisoned.into_inner())
+            }
+            Err(TryLockError::WouldBlock) => f(&mut init()),
+        }
+    }
+}
+
+/// The state of a stateful object (a controller, a trained network) locked for one call, which
+/// may release the GIL while it holds the lock. Waiting happens with the GIL released, so the
+/// holder can finish; a poisoned lock is recovered, since every call leaves the state whole
+/// between steps.
+pub fn lock<'a, T: Send>(py: Python<'_>, state: &'a Mutex<T>) -> MutexGuard<'a, T> {
+    loop {
+        match state.try_lock() {
+            Ok(guard) => return guard,
+            Err(TryLockError::Poisoned(poisoned)) => {
+                state.clear_poison();
+                return poisoned.into_inner();
+            }
+            // Wait for the holder without the GIL, then try again with it.
+            Err(TryLockError::WouldBlock) => py.detach(|| drop(state.lock())),
+        }
+    }
+}
 
 /// The Python type name of `obj`, for error messages.
 fn type_name(obj: &Bound<'_, PyAny>) -> String {
@@ -21,6 +67,14 @@ fn type_name(obj: &Bound<'_, PyAny>) -> String {
         .name()
         .map(|n| n.to_string())
         .unwrap_or_default()
+}
+
+/// A Python float or int (bool included) as f64, read directly; `None` for anything else, which
+/// must go through [`input`] so complex numbers and strings are refused.
+fn plain_number(obj: &Bound<'_, PyAny>) -> Option<f64> {
+    (obj.is_exact_instance_of::<PyFloat>() || obj.is_instance_of::<PyInt>())
+        .then(|| obj.extract().ok())
+        .flatten()
 }
 
 /// `obj` as a C-contiguous float64 array, converting (copying) only when it is not one already.
@@ -31,28 +85,50 @@ pub fn input<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArr
         }
     }
     let py = obj.py();
+    let not_numbers = || {
+        PyTypeError::new_err(format!(
+            "{name}: expected an array of numbers, got {}",
+            type_name(obj)
+        ))
+    };
+    let asarray = py.import("numpy")?.getattr("asarray")?;
+    // Look at the element kind first: a float64 cast would silently drop the imaginary part of
+    // complex numbers and parse strings.
+    let array = asarray.call1((obj,)).map_err(|_| not_numbers())?;
+    let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
+    if !"biufO".contains(kind.as_str()) {
+        let dtype = array.getattr("dtype")?.str()?.to_string();
+        return Err(PyTypeError::new_err(match kind.as_str() {
+            "c" => format!("{name}: expected an array of real numbers, got {dtype}"),
+            "U" | "S" => format!("{name}: expected an array of numbers, got text ({dtype})"),
+            _ => format!("{name}: expected an array of numbers, got {dtype}"),
+        }));
+    }
     let kwargs = PyDict::new(py);
     kwargs.set_item("dtype", "float64")?;
     kwargs.set_item("order", "C")?;
     // asarray keeps 0-d scalars 0-d (ascontiguousarray would promote them to shape (1,)).
-    let converted = py
-        .import("numpy")?
-        .getattr("asarray")?
-        .call((obj,), Some(&kwargs))
-        .map_err(|_| {
-            PyTypeError::new_err(format!(
-                "{name}: expected an array of numbers, got {}",
-                type_name(obj)
-            ))
-        })?;
+    let converted = asarray
+        .call((array,), Some(&kwargs))
+        .map_err(|_| not_numbers())?;
     Ok(converted.cast_into::<PyArrayDyn<f64>>()?.readonly())
 }
 
 /// A scalar argument as f64, with a typed error naming it.
 pub fn scalar(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
-    let value: f64 = obj.extract().map_err(|_| {
-        PyTypeError::new_err(format!("{name}: expected a number, got {}", type_name(obj)))
-    })?;
+    let not_a_number =
+        || PyTypeError::new_err(format!("{name}: expected a number, got {}", type_name(obj)));
+    let value = match plain_number(obj) {
+        Some(v) => v,
+        // Anything else (numpy scalars, 0-d arrays) goes through the element-kind check.
+        None => {
+            let a = input(obj, name)?;
+            if a.ndim() != 0 {
+                return Err(not_a_number());
+            }
+            a.as_slice()?[0]
+        }
+    };
     if !value.is_finite() {
         return Err(raise(
             "NonFiniteError",
@@ -181,7 +257,7 @@ fn run_single<'py, D, I, F>(
     x: &[f64],
     out: Option<&Bound<'py, PyAny>>,
     out_item: &[usize],
-    single: Option<&mut D>,
+    single: Option<&Workspace<D>>,
     init: I,
     f: F,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>>
@@ -198,7 +274,7 @@ where
         None => unsafe { y.as_slice_mut()? },
     };
     match single {
-        Some(data) => f(data, x, ys),
+        Some(workspace) => workspace.with(init, |data| f(data, x, ys)),
         None => f(&mut init(), x, ys),
     }
     .py_err()?;
@@ -213,7 +289,7 @@ pub fn map_stacked<'py, D, I, F>(
     args: &[(&Bound<'py, PyAny>, &str)],
     n: usize,
     out_item: &[usize],
-    single: Option<&mut D>,
+    single: Option<&Workspace<D>>,
     init: I,
     f: F,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>>
@@ -299,7 +375,7 @@ pub fn map_items<'py, D, I, F>(
     item: &[usize],
     out_item: &[usize],
     out: Option<&Bound<'py, PyAny>>,
-    single: Option<&mut D>,
+    single: Option<&Workspace<D>>,
     init: I,
     f: F,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>>
@@ -311,7 +387,7 @@ where
     let one = small_item(x, item);
     // A Python number where one scalar is expected needs no array at all.
     let number = if item.is_empty() && one.is_none() {
-        x.extract::<f64>().ok()
+        plain_number(x)
     } else {
         None
     };
@@ -341,7 +417,7 @@ where
             None => unsafe { y.as_slice_mut()? },
         };
         match (batch, single) {
-            (None, Some(data)) => f(data, xs, ys),
+            (None, Some(workspace)) => workspace.with(&init, |data| f(data, xs, ys)),
             (None, None) => f(&mut init(), xs, ys),
             (Some(_), _) => {
                 let (in_w, out_w) = (item.iter().product(), out_item.iter().product());

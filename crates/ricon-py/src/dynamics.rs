@@ -24,13 +24,12 @@ impl PyArmModel {
         F: Fn(&ArmModel, &mut ArmData, &[f64], &mut [f64]) -> ricon::Result<()> + Sync + Send,
     {
         let model = &self.model;
-        let mut guard = self.data.lock().expect("workspace lock");
         map_stacked(
             py,
             args,
             model.dof(),
             out_item,
-            Some(&mut *guard),
+            Some(&self.data),
             || ArmData::new(model),
             |data, x, y| f(model, data, x, y),
         )

@@ -8,7 +8,7 @@ use ricon::sim::{self, Integrator, SimOptions};
 
 use crate::arm::PyArmModel;
 use crate::control::PyController;
-use crate::convert::{input, vec_array};
+use crate::convert::{input, lock, vec_array};
 use crate::errors::{raise, IntoPy};
 use crate::learning::PyCmacController;
 use crate::trajectory::{self, PyTrajectory};
@@ -262,13 +262,13 @@ pub(crate) fn with_controller<T: Send>(
     if let Ok(c) = obj.cast::<PyController>() {
         let c = c.get();
         built_for(c.dof)?;
-        let mut guard = c.inner.lock().expect("controller lock");
+        let mut guard = lock(py, &c.inner);
         let ctrl: &mut dyn ArmController = &mut **guard;
         py.detach(|| f(ctrl)).py_err()
     } else if let Ok(c) = obj.cast::<PyCmacController>() {
         let c = c.get();
         built_for(c.dof)?;
-        let mut guard = c.inner.lock().expect("controller lock");
+        let mut guard = lock(py, &c.inner);
         let ctrl: &mut dyn ArmController = &mut *guard;
         py.detach(|| f(ctrl)).py_err()
     } else if obj.is_callable() {
