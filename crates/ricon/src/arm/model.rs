@@ -284,6 +284,49 @@ fn check_inertial(index: usize, inertial: &Inertial) -> Result<()> {
     Ok(())
 }
 
+/// Drive parameters must be finite with a non-zero gear ratio, a non-negative motor inertia and
+/// viscous friction, and Coulomb friction Tc⁻ ≤ 0 ≤ Tc⁺ (a friction that pushes is no friction).
+fn check_actuator(index: usize, a: &Actuator) -> Result<()> {
+    check_finite_params(
+        index,
+        &[
+            ("motor_inertia", a.motor_inertia),
+            ("gear_ratio", a.gear_ratio),
+            ("viscous", a.viscous),
+            ("coulomb_positive", a.coulomb_positive),
+            ("coulomb_negative", a.coulomb_negative),
+        ],
+    )?;
+    let wrong = [
+        (a.gear_ratio == 0.0, "gear_ratio", a.gear_ratio, "≠ 0"),
+        (
+            a.motor_inertia < 0.0,
+            "motor_inertia",
+            a.motor_inertia,
+            "≥ 0",
+        ),
+        (a.viscous < 0.0, "viscous", a.viscous, "≥ 0"),
+        (
+            a.coulomb_positive < 0.0,
+            "coulomb_positive",
+            a.coulomb_positive,
+            "≥ 0",
+        ),
+        (
+            a.coulomb_negative > 0.0,
+            "coulomb_negative",
+            a.coulomb_negative,
+            "≤ 0",
+        ),
+    ];
+    match wrong.iter().find(|w| w.0) {
+        None => Ok(()),
+        Some((_, name, value, expected)) => Err(Error::Model {
+            detail: format!("link {index}: {name} = {value}, expected {expected}"),
+        }),
+    }
+}
+
 fn compile_all(links: &[Link]) -> Result<Vec<CompiledLink>> {
     links
         .iter()
@@ -309,6 +352,7 @@ fn compile(index: usize, link: &Link) -> Result<CompiledLink> {
         });
     }
     check_inertial(index, &link.inertial)?;
+    check_actuator(index, &link.actuator)?;
     let (pre, post) = match link.geometry {
         Geometry::StandardDh { a, alpha, d, theta } => {
             check_finite_params(
