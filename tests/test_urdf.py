@@ -55,7 +55,7 @@ def test_link_tables_round_trip(tmp_path):
         np.testing.assert_array_equal(back.forward_kinematics(q), arm.forward_kinematics(q))
         np.testing.assert_array_equal(back.mass_matrix(q), arm.mass_matrix(q))
     bad = tmp_path / "bad.toml"
-    bad.write_text('name = "x"\n[[link]]\nform = "dh"\nkind = "ball"\n')
+    bad.write_text('name = "x"\ndof = 1\n[[link]]\nform = "dh"\nkind = "ball"\n')
     with pytest.raises(ModelError, match="ball"):
         ricon.models.from_link_table(bad)
 

@@ -35,12 +35,31 @@ fn malformed_tables_are_refused_with_the_reason() {
         other => panic!("{other:?}"),
     };
     let row = |extra: &str| {
-        format!("name = \"x\"\n[[link]]\nform = \"dh\"\nkind = \"revolute\"\n{extra}")
+        format!("name = \"x\"\ndof = 1\n[[link]]\nform = \"dh\"\nkind = \"revolute\"\n{extra}")
     };
     assert!(detail(&row("a = 0\nalpha = 0\nd = 0\n")).contains("needs theta"));
     assert!(detail(&row("a = 0\nalpha = 0\nd = 0\ntheta = 0\ncolour = 1\n")).contains("colour"));
-    assert!(detail("name = \"x\"\n[[link]]\nform = \"dh\"\nkind = \"ball\"\n").contains("ball"));
-    assert!(detail("name = \"x\"\n[[link]]\nform = \"zz\"\nkind = \"revolute\"\n").contains("zz"));
-    assert!(detail("name = \"x\"\nlink = []\n").contains("at least one link"));
+    let one = "name = \"x\"\ndof = 1\n[[link]]\n";
+    assert!(detail(&format!("{one}form = \"dh\"\nkind = \"ball\"\n")).contains("ball"));
+    assert!(detail(&format!("{one}form = \"zz\"\nkind = \"revolute\"\n")).contains("zz"));
+    assert!(detail("name = \"x\"\ndof = 0\nlink = []\n").contains("at least one link"));
     assert!(detail("name = [\n").contains("bad.toml"));
+}
+
+#[test]
+fn a_table_cut_short_is_refused() {
+    // Cut the PUMA's table after its third link: every remaining line is valid TOML, and the
+    // declared joint count is what tells the loss.
+    let table = write(&puma560()).unwrap();
+    let fourth = table.match_indices("[[link]]").nth(3).unwrap().0;
+    match read(&table[..fourth], "cut.toml") {
+        Err(Error::Model { detail }) => {
+            assert!(detail.contains("dof = 6 but the file has 3"), "{detail}")
+        }
+        other => panic!("{other:?}"),
+    }
+    let without = table.replacen("dof = 6\n", "", 1);
+    assert!(
+        matches!(read(&without, "old.toml"), Err(Error::Model { detail }) if detail.contains("dof"))
+    );
 }

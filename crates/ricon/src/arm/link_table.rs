@@ -2,6 +2,7 @@
 //!
 //! ```toml
 //! name = "two-link"
+//! dof = 2                # the number of [[link]] tables, so a file cut short is refused
 //! base = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]   # optional, likewise tool
 //! [[link]]
 //! name = "shoulder"     # optional
@@ -32,6 +33,7 @@ use crate::error::{Error, Result};
 #[serde(deny_unknown_fields)]
 struct File {
     name: String,
+    dof: usize,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     base: Option<[[f64; 4]; 4]>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -96,6 +98,13 @@ pub fn read(text: &str, source: &str) -> Result<ArmModel> {
         detail: format!("link table {source}: {detail}"),
     };
     let file: File = toml::from_str(text).map_err(|e| bad(e.to_string()))?;
+    if file.link.len() != file.dof {
+        return Err(bad(format!(
+            "dof = {} but the file has {} [[link]] tables; is it cut short?",
+            file.dof,
+            file.link.len()
+        )));
+    }
     let mut links = Vec::with_capacity(file.link.len());
     for (i, row) in file.link.iter().enumerate() {
         let kind = match row.kind.as_str() {
@@ -225,6 +234,7 @@ pub fn write(model: &ArmModel) -> Result<String> {
     });
     let file = File {
         name: model.name.clone(),
+        dof: model.dof(),
         base: (model.base() != Matrix4::identity()).then(|| rows4(&model.base())),
         tool: (model.tool() != Matrix4::identity()).then(|| rows4(&model.tool())),
         link: rows.collect(),
