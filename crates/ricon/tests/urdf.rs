@@ -246,3 +246,79 @@ fn arms_urdf_cannot_hold_are_refused() {
     let e = to_urdf(&half_limited).unwrap_err().to_string();
     assert!(e.contains("link 1") && e.contains("limits"), "{e}");
 }
+
+/// A chain of `n` revolute joints as URDF text, with `extra` inside the robot element.
+fn chain_urdf(n: usize, extra: &str) -> String {
+    let mut text = String::from(r#"<robot name="c"><link name="l0"/>"#);
+    for i in 1..=n {
+        text += &format!(
+            r#"<link name="l{i}"/><joint name="j{i}" type="continuous"><parent link="l{}"/><child link="l{i}"/><axis xyz="0 0 1"/></joint>"#,
+            i - 1
+        );
+    }
+    text + extra + "</robot>"
+}
+
+#[test]
+fn trees_that_are_not_trees_are_refused() {
+    let detail = |text: &str| match from_urdf(text, "t.urdf", None, None) {
+        Err(Error::Model { detail }) => detail,
+        other => panic!("{other:?}"),
+    };
+    assert!(from_urdf(&chain_urdf(3, ""), "ok", None, None).is_ok());
+    let twice = chain_urdf(2, r#"<link name="l1"/>"#);
+    assert!(detail(&twice).contains(r#"two links are named "l1""#));
+    let joints = chain_urdf(2, "").replace(r#"name="j2""#, r#"name="j1""#);
+    assert!(detail(&joints).contains(r#"two joints are named "j1""#));
+    // l1 → l2 → l1: l1 becomes the child of two joints.
+    let cycle = chain_urdf(
+        2,
+        r#"<joint name="back" type="fixed"><parent link="l2"/><child link="l1"/></joint>"#,
+    );
+    assert!(detail(&cycle).contains("child of two joints"));
+    // A cycle with no way in from the root: every link but l0 is a child once.
+    let ring = chain_urdf(3, "").replace(
+        r#"<parent link="l0"/><child link="l1"/>"#,
+        r#"<parent link="l3"/><child link="l1"/>"#,
+    );
+    assert!(detail(&ring).contains("no moving joint"));
+    assert_eq!(
+        from_urdf(&ring, "t.urdf", Some("l1"), Some("l3"))
+            .unwrap()
+            .dof(),
+        2
+    );
+    // The walk up from l3 goes round the ring; it ends after as many steps as there are joints.
+    assert!(matches!(
+        from_urdf(&ring, "t.urdf", Some("l0"), Some("l3")),
+        Err(Error::Model { detail }) if detail.contains("not below")
+    ));
+    let ghost = chain_urdf(1, "").replace(r#"<parent link="l0"/>"#, r#"<parent link="x"/>"#);
+    assert!(detail(&ghost).contains(r#"names link "x""#));
+}
+
+#[test]
+fn hostile_files_are_refused_quickly() {
+    let start = std::time::Instant::now();
+    let detail = |text: &str| match from_urdf(text, "h.urdf", None, None) {
+        Err(Error::Model { detail }) => detail,
+        other => panic!("{other:?}"),
+    };
+    // Deep nesting (which overflowed the parser's stack at 20,000 levels).
+    let deep = format!(
+        "<robot name=\"d\">{}{}</robot>",
+        "<a>".repeat(200_000),
+        "</a>".repeat(200_000)
+    );
+    assert!(detail(&deep).contains("nested more than 32"));
+    // Entity expansion ("billion laughs").
+    let laughs = r#"<?xml version="1.0"?><!DOCTYPE r [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;">]><robot name="&b;"><link name="l"/></robot>"#;
+    assert!(detail(laughs).contains("entities"));
+    // 20,000 joints.
+    assert!(detail(&chain_urdf(20_000, "")).contains("more than 1000 links"));
+    // Larger than any robot description.
+    let big = chain_urdf(1, &" ".repeat(17 << 20));
+    assert!(detail(&big).contains("bytes"));
+    // Generous for a loaded debug build; each of these took seconds to forever before.
+    assert!(start.elapsed().as_secs_f64() < 5.0, "{:?}", start.elapsed());
+}

@@ -125,6 +125,84 @@ fn locate(urdf: &str) -> Option<String> {
     }
 }
 
+/// The largest URDF text read (bytes): a robot description without meshes is kilobytes.
+pub const MAX_URDF_BYTES: usize = 16 << 20;
+/// The deepest element nesting read: URDF's own is 5 (robot, link, visual, geometry, mesh).
+pub const MAX_URDF_DEPTH: usize = 32;
+/// The most links (and joints) a URDF may describe.
+pub const MAX_URDF_LINKS: usize = 1000;
+
+/// Refuse, before the URDF parser sees it, a text it would take unbounded time, memory or stack
+/// for: too large, nested too deep (the parser recurses per level, and the XML reader's cost per
+/// element grows with the depth), declaring entities (expansion attacks) or too many links. The
+/// scan stops at the first excess, so it reads at most what the limits allow.
+fn check_bounds(urdf: &str) -> std::result::Result<(), String> {
+    use xml::reader::{EventReader, XmlEvent};
+    if urdf.len() > MAX_URDF_BYTES {
+        return Err(format!(
+            "{} bytes, more than the {MAX_URDF_BYTES} a URDF may have",
+            urdf.len()
+        ));
+    }
+    let (mut depth, mut links) = (0usize, 0usize);
+    let mut reader = EventReader::from_str(urdf);
+    loop {
+        match reader.next() {
+            // Syntax errors are reported with their place by the parse that follows.
+            Err(_) | Ok(XmlEvent::EndDocument) => break,
+            Ok(XmlEvent::StartElement { name, .. }) => {
+                if depth == 0 && reader.doctype().is_some_and(|d| d.contains("<!ENTITY")) {
+                    return Err("the file declares XML entities, which URDF never needs".into());
+                }
+                depth += 1;
+                if depth > MAX_URDF_DEPTH {
+                    return Err(format!("elements nested more than {MAX_URDF_DEPTH} deep"));
+                }
+                if depth == 2 && (name.local_name == "link" || name.local_name == "joint") {
+                    links += 1;
+                    if links > 2 * MAX_URDF_LINKS {
+                        return Err(format!("more than {MAX_URDF_LINKS} links and joints"));
+                    }
+                }
+            }
+            Ok(XmlEvent::EndElement { .. }) => depth -= 1,
+            Ok(_) => {}
+        }
+    }
+    Ok(())
+}
+
+/// The kinematic tree must be a tree: unique link and joint names, joints between links that
+/// exist, and no link the child of two joints (which also rules out cycles reached from the root).
+fn check_tree(robot: &urdf_rs::Robot) -> std::result::Result<(), String> {
+    let mut names = std::collections::HashSet::new();
+    if let Some(l) = robot.links.iter().find(|l| !names.insert(l.name.as_str())) {
+        return Err(format!("two links are named {:?}", l.name));
+    }
+    let mut joints = std::collections::HashSet::new();
+    let mut children = std::collections::HashSet::new();
+    for j in &robot.joints {
+        if !joints.insert(j.name.as_str()) {
+            return Err(format!("two joints are named {:?}", j.name));
+        }
+        for end in [&j.parent.link, &j.child.link] {
+            if !names.contains(end.as_str()) {
+                return Err(format!(
+                    "joint {:?} names link {end:?}, which is not defined",
+                    j.name
+                ));
+            }
+        }
+        if !children.insert(j.child.link.as_str()) {
+            return Err(format!(
+                "link {:?} is the child of two joints; URDF describes a tree",
+                j.child.link
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The arm of `urdf` (the text of a URDF file, named `source` in messages) from `base` to `tip`
 /// (link names; None: the root link, and the one leaf the chain from the base reaches).
 pub fn from_urdf(
@@ -133,8 +211,10 @@ pub fn from_urdf(
     base: Option<&str>,
     tip: Option<&str>,
 ) -> Result<ArmModel> {
+    check_bounds(urdf).map_err(|d| model_error(source, d))?;
     let robot = urdf_rs::read_from_string(urdf)
         .map_err(|e| model_error(source, locate(urdf).unwrap_or_else(|| e.to_string())))?;
+    check_tree(&robot).map_err(|d| model_error(source, d))?;
     let links: HashMap<&str, &urdf_rs::Link> =
         robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     let by_child: HashMap<&str, &urdf_rs::Joint> = robot
@@ -166,9 +246,12 @@ pub fn from_urdf(
     let mut chain = Vec::new();
     let mut at = tip.as_str();
     while at != base {
-        let joint = by_child.get(at).ok_or_else(|| {
-            model_error(source, format!("link {tip:?} is not below link {base:?}"))
-        })?;
+        let joint = by_child
+            .get(at)
+            .filter(|_| chain.len() < robot.joints.len())
+            .ok_or_else(|| {
+                model_error(source, format!("link {tip:?} is not below link {base:?}"))
+            })?;
         chain.push(*joint);
         at = &joint.parent.link;
     }
@@ -179,7 +262,8 @@ pub fn from_urdf(
 /// The single leaf below `base` when the tree does not branch there.
 fn leaf(robot: &urdf_rs::Robot, base: &str) -> std::result::Result<String, String> {
     let mut at = base.to_owned();
-    loop {
+    // Each step goes one joint down; more steps than joints would be a cycle.
+    for _ in 0..=robot.joints.len() {
         let children: Vec<&urdf_rs::Joint> = robot
             .joints
             .iter()
@@ -196,6 +280,7 @@ fn leaf(robot: &urdf_rs::Robot, base: &str) -> std::result::Result<String, Strin
             }
         }
     }
+    Err(format!("the joints below link {base:?} form a cycle"))
 }
 
 fn build(
