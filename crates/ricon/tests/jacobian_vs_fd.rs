@@ -180,4 +180,23 @@ fn sr_inverse_is_the_inverse_away_from_singularities_and_bounded_at_them() {
     assert!((twist - nalgebra::DVector::from_column_slice(xdot.as_slice())).amax() < 1e-12);
     assert!(SrGains { k0: -1.0, w0: 1.0 }.validate().is_err());
     assert!(ResolvedRate::new(0.0, None).is_err());
+    // A hair from the wrist singularity LU succeeds with rates of 1e16; the plain inverse must
+    // refuse instead (independent check: the smallest singular value from nalgebra's SVD).
+    let mut near = q;
+    near[4] = 1e-13;
+    let j = jacobian(&puma, &mut data, &near, Frame::Base)
+        .unwrap()
+        .clone();
+    let sv = nalgebra::DMatrix::from_column_slice(6, 6, j.as_slice()).singular_values();
+    assert!(sv.min() / sv.max() < 1e-10);
+    let refused = plain.step(&puma, &mut data, &near, &xdot, &mut qd, &mut next);
+    assert!(
+        matches!(refused, Err(ricon::Error::Singular { .. })),
+        "{refused:?}"
+    );
+    // Further off it is an ordinary step.
+    near[4] = 0.1;
+    plain
+        .step(&puma, &mut data, &near, &xdot, &mut qd, &mut next)
+        .unwrap();
 }

@@ -267,8 +267,14 @@ pub fn sr_inverse<'a>(
     Ok((out, k))
 }
 
+/// The smallest inverse condition number σmin/σmax of J the plain inverse accepts: below it the
+/// joint rates exceed the commanded twist by a million times or more and are round-off, not
+/// motion (2·10¹⁶ rad/s a hair from the PUMA's wrist singularity).
+pub const MIN_INVERSE_CONDITION: f64 = 1e-6;
+
 /// Resolved-rate motion control (Whitney 1969): joint rates from a commanded tool twist through the
-/// plain inverse Jacobian (square arms) or, with `gains`, the singularity-robust inverse.
+/// plain inverse Jacobian (square arms, refused with `Error::Singular` when σmin/σmax of J is below
+/// [`MIN_INVERSE_CONDITION`]) or, with `gains`, the singularity-robust inverse.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ResolvedRate {
     /// Integration step (s).
@@ -332,14 +338,23 @@ impl ResolvedRate {
                     });
                 }
                 let square: Matrix6<f64> = data.jacobian.fixed_columns::<6>(0).into();
+                let conditioning = manipulability(&data.jacobian).inverse_condition;
+                let singular = || Error::Singular {
+                    what: "Jacobian",
+                    detail: format!(
+                        "σmin/σmax = {conditioning:.3e} at this configuration, below the \
+                         {MIN_INVERSE_CONDITION:e} the plain inverse needs; use the \
+                         singularity-robust inverse"
+                    ),
+                };
+                if conditioning.is_nan() || conditioning < MIN_INVERSE_CONDITION {
+                    return Err(singular());
+                }
                 let rate = square
                     .lu()
                     .solve(xdot)
                     .filter(|r| r.iter().all(|v| v.is_finite()))
-                    .ok_or_else(|| Error::Singular {
-                        what: "Jacobian",
-                        detail: "J is singular at this configuration; use the singularity-robust inverse".into(),
-                    })?;
+                    .ok_or_else(singular)?;
                 qd.copy_from_slice(rate.as_slice());
                 0.0
             }
