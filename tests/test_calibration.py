@@ -67,3 +67,18 @@ def test_calibration_refuses_bad_measurements():
         calibration.observability(puma, qs, measure="angles")
     with pytest.raises(ricon.exceptions.ArgumentError, match="count"):
         calibration.select_poses(puma, qs, 3)
+
+
+def test_huge_measurements_are_refused_not_a_panic():
+    puma = ricon.models.puma560()
+    qs = np.random.default_rng(3).uniform(-1.5, 1.5, (10, 6))
+    for scale in (1e160, 1e300):
+        with pytest.raises(ricon.exceptions.SingularError, match="no identifiable direction"):
+            calibration.identify(puma, qs, np.full((10, 3), scale))
+    # Merely absurd measurements give a result or a typed error, never a panic.
+    for scale in (1e6, 1e50, 1e100, 1e150):
+        try:
+            cal = calibration.identify(puma, qs, np.full((10, 3), scale))
+        except ricon.exceptions.RiconError:
+            continue
+        assert np.all(np.isfinite(cal.delta))

@@ -330,12 +330,27 @@ pub fn identify(
     let kept: Vec<usize> = (0..svd.singular_values.len())
         .filter(|&i| svd.singular_values[i] > CUTOFF * top)
         .collect();
+    // Measurements so far off that the residuals or their Jacobian overflow, or that see no
+    // parameter at all: nothing can be identified from them.
+    let unidentifiable = |top: f64, rms: f64| Error::Singular {
+        what: "identification Jacobian",
+        detail: format!(
+            "no identifiable direction (largest singular value {top:.3e}, residual RMS \
+             {rms:.3e} m); are the measurements in metres and of this arm?"
+        ),
+    };
+    if kept.is_empty() || !top.is_finite() || !before.0.is_finite() {
+        return Err(unidentifiable(top, before.0));
+    }
     let v = v_t.select_rows(&kept).transpose();
     let mut iterations = 0;
     for it in 0..20 {
         iterations = it + 1;
         if it > 0 {
             j = jacobian(nominal, &delta, qs, measure, measured)?;
+        }
+        if j.iter().any(|x| !x.is_finite()) || r.iter().any(|x| !x.is_finite()) {
+            return Err(unidentifiable(top, rms(&r, rows).0));
         }
         let step = (&j * &v)
             .svd(true, true)
