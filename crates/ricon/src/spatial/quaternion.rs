@@ -1,12 +1,25 @@
-//! Unit quaternions as orientation set, in the (w, x, y, z) order with w ≥ 0.
+//! Unit quaternions as orientation set, in the (w, x, y, z) order. q and −q are the same rotation;
+//! the one returned has its first component of magnitude above [`SIGN_TOLERANCE`] positive: w > 0
+//! except for half-turns, where w is zero up to round-off and x (then y, then z) decides.
 
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion};
 
-/// Unit quaternion (w, x, y, z) of a rotation matrix, with w ≥ 0 so each rotation has one form.
+/// Components at or below this magnitude are round-off of a zero when choosing the sign: a
+/// half-turn's w comes out as ±1e-17 from the matrix entries' round-off.
+pub const SIGN_TOLERANCE: f64 = 1e-12;
+
+/// Unit quaternion (w, x, y, z) of a rotation matrix, signed so each rotation has one form (its
+/// first component of magnitude above [`SIGN_TOLERANCE`] is positive).
 pub fn to_quaternion(r: &Matrix3<f64>) -> [f64; 4] {
     let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*r));
-    let s = if q.w < 0.0 { -1.0 } else { 1.0 };
-    [s * q.w, s * q.i, s * q.j, s * q.k]
+    let c = [q.w, q.i, q.j, q.k];
+    let lead = c
+        .iter()
+        .find(|v| v.abs() > SIGN_TOLERANCE)
+        .copied()
+        .unwrap_or(1.0);
+    let s = if lead < 0.0 { -1.0 } else { 1.0 };
+    c.map(|v| s * v)
 }
 
 /// Rotation matrix of the quaternion (w, x, y, z), normalised first. `None` for a zero quaternion.
@@ -45,5 +58,32 @@ mod tests {
         // A half-turn keeps w = 0 exactly representable and the sign convention w ≥ 0.
         assert!(to_quaternion(&rot_z(std::f64::consts::PI))[0].abs() < 1e-15);
         assert!(from_quaternion([0.0; 4]).is_none());
+    }
+
+    #[test]
+    fn half_turns_have_one_sign() {
+        // Rot(k, π) is (0, k) or (0, −k): the first clear component of k decides, whatever the
+        // round-off sign of w and of the components that are zero.
+        use std::f64::consts::PI;
+        let axes = [
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(-1.0, 0.0, 0.0),
+            Vector3::new(0.0, -1.0, 0.0),
+            Vector3::new(0.0, 0.0, -1.0),
+            Vector3::new(0.0, -3.0, 4.0) / 5.0,
+            Vector3::new(-2.0, 1.0, -2.0) / 3.0,
+        ];
+        for k in axes {
+            let q = to_quaternion(&rot_axis(&k, PI));
+            let lead = k.iter().find(|v| v.abs() > 1e-9).unwrap().signum();
+            let expected = [0.0, lead * k.x, lead * k.y, lead * k.z];
+            for i in 0..4 {
+                assert!((q[i] - expected[i]).abs() < 1e-15, "{k:?}: {q:?}");
+            }
+            assert!(q[1..].iter().find(|v| v.abs() > 1e-9).unwrap() > &0.0);
+            // From the other side of π the first clear component is still the positive one.
+            let near = to_quaternion(&rot_axis(&k, PI - 1e-14));
+            assert!((near[1] - q[1]).abs() < 1e-12 && (near[3] - q[3]).abs() < 1e-12);
+        }
     }
 }
