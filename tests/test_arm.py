@@ -220,3 +220,45 @@ def test_inertial_parameters_are_validated():
         ricon.Link("revolute", mass=1.0, inertia=[1.0, 1.0, -0.5])
     with pytest.raises(ModelError, match="mass"):
         ricon.Link("revolute", mass=-1.0)
+
+
+def test_drive_parameters_are_validated():
+    for field, value, message in [
+        ("gear_ratio", np.nan, "gear_ratio = NaN"),
+        ("gear_ratio", 0.0, "gear_ratio = 0, expected ≠ 0"),
+        ("motor_inertia", -1e-4, "motor_inertia"),
+        ("viscous", -0.1, "viscous"),
+    ]:
+        with pytest.raises(ModelError, match=message):
+            ricon.Link("revolute", **{field: value})
+    with pytest.raises(ModelError, match="coulomb_negative"):
+        ricon.Link("revolute", coulomb=(0.1, 0.2))
+    # A negative ratio is a reversed drive, as on the PUMA's first joint.
+    assert ricon.Link("revolute", gear_ratio=-62.6).actuator["gear_ratio"] == -62.6
+
+
+def test_complex_and_text_input_is_refused(puma):
+    q = np.zeros(6)
+    for bad in [q + 1j, (q + 0j).astype(np.complex64), [0, 0, 0, 0, 0, 1j], ["0"] * 6]:
+        with pytest.raises(TypeError, match="q: expected"):
+            puma.forward_kinematics(bad)
+    with pytest.raises(TypeError, match="expected an array of real numbers, got complex128"):
+        puma.forward_kinematics(np.zeros((3, 6)) + 0j)
+    # Real input of any numeric kind still converts.
+    np.testing.assert_array_equal(
+        puma.forward_kinematics(np.zeros(6, dtype=np.int32)), puma.forward_kinematics(q)
+    )
+
+
+def test_plain_resolved_rate_refuses_a_near_singular_jacobian(puma):
+    # 1e-13 rad from the wrist singularity the LU solve succeeds with rates near 1e16 rad/s.
+    q = puma.qn.copy()
+    q[4] = 1e-13
+    xdot = np.array([0.1, -0.05, 0.02, 0.0, 0.1, 0.0])
+    s = np.linalg.svd(puma.jacobian(q), compute_uv=False)
+    assert s.min() / s.max() < 1e-10
+    with pytest.raises(ricon.exceptions.SingularError, match="σmin/σmax"):
+        puma.resolved_rate_step(q, xdot, 1e-3)
+    q[4] = 0.1
+    _, qd, _ = puma.resolved_rate_step(q, xdot, 1e-3)
+    np.testing.assert_allclose(puma.jacobian(q) @ qd, xdot, atol=1e-12)
