@@ -262,3 +262,10 @@ def test_plain_resolved_rate_refuses_a_near_singular_jacobian(puma):
     q[4] = 0.1
     _, qd, _ = puma.resolved_rate_step(q, xdot, 1e-3)
     np.testing.assert_allclose(puma.jacobian(q) @ qd, xdot, atol=1e-12)
+
+
+def test_an_input_numpy_cannot_copy_is_memory_error(puma):
+    # A broadcast view of 2⁴⁰ rows is free to make; its contiguous copy would need 48 TiB.
+    huge = np.broadcast_to(puma.qn.astype(np.float32), (2**40, 6))
+    with pytest.raises(MemoryError):
+        puma.forward_kinematics(huge)

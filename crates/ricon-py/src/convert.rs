@@ -1,18 +1,22 @@
 //! numpy arrays in and out: dtype and layout conversion, shape checks with the argument's name,
 //! `out=` arrays, and batch dispatch with the GIL released.
 
-use std::sync::{Mutex, MutexGuard, TryLockError};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, RecvTimeoutError};
+use std::sync::{Arc, Mutex, MutexGuard, TryLockError};
+use std::time::Duration;
 
 use nalgebra::Matrix4;
 use numpy::{
     PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyReadwriteArrayDyn,
     PyUntypedArrayMethods,
 };
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyMemoryError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt};
 use ricon::batch::{map_indexed, map_rows};
 use ricon::error::ShapeText;
+use ricon::interrupt;
 
 use crate::errors::{raise, IntoPy};
 use crate::transforms::get4;
@@ -61,6 +65,50 @@ pub fn lock<'a, T: Send>(py: Python<'_>, state: &'a Mutex<T>) -> MutexGuard<'a, 
     }
 }
 
+/// How often a call running with the GIL released looks for Ctrl-C (and other signals).
+const SIGNAL_POLL: Duration = Duration::from_millis(20);
+
+/// Batches of at least this many rows run interruptibly: the extra thread costs about 20 µs,
+/// a few per cent of such a batch.
+pub const INTERRUPTIBLE_ROWS: usize = 16_384;
+
+/// `f` with the GIL released, stopped by Ctrl-C: `f` runs on a scoped thread with a stop flag
+/// (`ricon::interrupt`) while this thread looks for signals every [`SIGNAL_POLL`]; a signal's
+/// exception (KeyboardInterrupt) raises the flag, and is what the call raises once `f` has
+/// stopped, even if `f` finished first.
+pub fn detach_interruptible<T: Send>(
+    py: Python<'_>,
+    f: impl FnOnce() -> ricon::Result<T> + Send,
+) -> PyResult<T> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let mut signal: Option<PyErr> = None;
+    let result = py.detach(|| {
+        std::thread::scope(|s| {
+            let (done, finished) = mpsc::channel();
+            let worker_flag = flag.clone();
+            s.spawn(move || done.send(interrupt::run_with(worker_flag, f)));
+            loop {
+                match finished.recv_timeout(SIGNAL_POLL) {
+                    Ok(result) => return result,
+                    Err(RecvTimeoutError::Timeout) if signal.is_none() => {
+                        if let Err(e) = Python::attach(|py| py.check_signals()) {
+                            signal = Some(e);
+                            flag.store(true, Ordering::Relaxed);
+                        }
+                    }
+                    Err(RecvTimeoutError::Timeout) => {}
+                    // The worker ended without a result: it panicked, which the scope re-raises.
+                    Err(RecvTimeoutError::Disconnected) => return Err(ricon::Error::Interrupted),
+                }
+            }
+        })
+    });
+    match signal {
+        Some(e) => Err(e),
+        None => result.py_err(),
+    }
+}
+
 /// The Python type name of `obj`, for error messages.
 fn type_name(obj: &Bound<'_, PyAny>) -> String {
     obj.get_type()
@@ -94,7 +142,15 @@ pub fn input<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArr
     let asarray = py.import("numpy")?.getattr("asarray")?;
     // Look at the element kind first: a float64 cast would silently drop the imaginary part of
     // complex numbers and parse strings.
-    let array = asarray.call1((obj,)).map_err(|_| not_numbers())?;
+    // numpy's own MemoryError (a huge broadcast view made contiguous) passes through.
+    let numbers_or_memory = |e: PyErr| {
+        if e.is_instance_of::<PyMemoryError>(py) {
+            e
+        } else {
+            not_numbers()
+        }
+    };
+    let array = asarray.call1((obj,)).map_err(numbers_or_memory)?;
     let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
     if !"biufO".contains(kind.as_str()) {
         let dtype = array.getattr("dtype")?.str()?.to_string();
@@ -110,7 +166,7 @@ pub fn input<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArr
     // asarray keeps 0-d scalars 0-d (ascontiguousarray would promote them to shape (1,)).
     let converted = asarray
         .call((array,), Some(&kwargs))
-        .map_err(|_| not_numbers())?;
+        .map_err(numbers_or_memory)?;
     Ok(converted.cast_into::<PyArrayDyn<f64>>()?.readonly())
 }
 
@@ -171,7 +227,7 @@ pub fn output<'py>(
     dims: &[usize],
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     match out {
-        None => Ok(PyArrayDyn::<f64>::zeros(py, dims, false)),
+        None => new_array(py, dims, true),
         Some(o) => {
             let arr = o
                 .cast::<PyArrayDyn<f64>>()
@@ -200,10 +256,45 @@ fn output_rows<'py>(
     dims: &[usize],
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     match out {
-        // SAFETY: every element is written (zeroed, then filled by `f`) before Python sees it;
-        // on an error the array is dropped unseen.
-        None => Ok(unsafe { PyArrayDyn::<f64>::new(py, dims, false) }),
+        // Every element is written (zeroed, then filled by `f`) before Python sees it; on an
+        // error the array is dropped unseen.
+        None => new_array(py, dims, false),
         Some(_) => output(py, out, dims),
+    }
+}
+
+/// Arrays above this size are made through numpy's Python API, which reports a failed
+/// allocation as MemoryError (rust-numpy's constructors panic on it); smaller ones directly,
+/// which is faster.
+const LARGE_BYTES: usize = 1 << 20;
+
+/// A new float64 array of shape `dims`, zeroed or left uninitialised for the caller to fill.
+fn new_array<'py>(
+    py: Python<'py>,
+    dims: &[usize],
+    zeroed: bool,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let bytes = dims.iter().try_fold(8usize, |acc, &d| acc.checked_mul(d));
+    match bytes {
+        Some(b) if b <= LARGE_BYTES => Ok(if zeroed {
+            PyArrayDyn::<f64>::zeros(py, dims, false)
+        } else {
+            // SAFETY: callers write every element before Python sees the array.
+            unsafe { PyArrayDyn::<f64>::new(py, dims, false) }
+        }),
+        Some(_) => {
+            let make = if zeroed { "zeros" } else { "empty" };
+            let shape = pyo3::types::PyTuple::new(py, dims)?;
+            Ok(py
+                .import("numpy")?
+                .call_method1(make, (shape,))?
+                .cast_into::<PyArrayDyn<f64>>()?)
+        }
+        None => Err(PyMemoryError::new_err(format!(
+            "a result of shape {} would need more than {} bytes",
+            ShapeText(dims),
+            usize::MAX
+        ))),
     }
 }
 
@@ -351,14 +442,14 @@ where
     let ys = unsafe { y.as_slice_mut()? };
     let out_w = out_item.iter().product();
     let f = zeroed_first(f);
-    py.detach(|| {
+    let run = || {
         let workspace = || (init(), vec![0.0; width]);
         map_indexed(rows, ys, out_w, workspace, |(data, buf), r, row| {
             gather(buf, r);
             f(data, buf, row)
         })
-    })
-    .py_err()?;
+    };
+    detach_batch(py, rows, run)?;
     Ok(y)
 }
 
@@ -417,16 +508,28 @@ where
             None => unsafe { y.as_slice_mut()? },
         };
         match (batch, single) {
-            (None, Some(workspace)) => workspace.with(&init, |data| f(data, xs, ys)),
-            (None, None) => f(&mut init(), xs, ys),
-            (Some(_), _) => {
+            (None, Some(workspace)) => workspace.with(&init, |data| f(data, xs, ys)).py_err(),
+            (None, None) => f(&mut init(), xs, ys).py_err(),
+            (Some(rows), _) => {
                 let (in_w, out_w) = (item.iter().product(), out_item.iter().product());
-                py.detach(|| map_rows(xs, in_w, ys, out_w, &init, &f))
+                detach_batch(py, rows, || map_rows(xs, in_w, ys, out_w, &init, &f))
             }
-        }
-        .py_err()?;
+        }?;
     }
     Ok(y)
+}
+
+/// A batch of `rows` rows with the GIL released, interruptible when it is long enough to matter.
+fn detach_batch(
+    py: Python<'_>,
+    rows: usize,
+    run: impl FnOnce() -> ricon::Result<()> + Send,
+) -> PyResult<()> {
+    if rows >= INTERRUPTIBLE_ROWS {
+        detach_interruptible(py, run)
+    } else {
+        py.detach(run).py_err()
+    }
 }
 
 /// A one-dimensional array argument (its length is checked by the core).

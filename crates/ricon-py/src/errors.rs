@@ -1,6 +1,6 @@
 //! Map `ricon::Error` to the exception classes of `ricon.exceptions`.
 
-use pyo3::exceptions::PyRuntimeError;
+use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError};
 use pyo3::prelude::*;
 use pyo3::types::PyType;
 
@@ -24,6 +24,9 @@ fn class_name(e: &ricon::Error) -> &'static str {
 
 /// A Python exception of the right `ricon.exceptions` class, carrying the core's message.
 pub fn to_py(e: ricon::Error) -> PyErr {
+    if e == ricon::Error::Interrupted {
+        return PyKeyboardInterrupt::new_err("interrupted");
+    }
     raise(class_name(&e), e.to_string())
 }
 

@@ -1,9 +1,11 @@
 //! Batch execution: apply a per-row function to N rows, in parallel over all cores above a size
-//! threshold (rayon), with the same results as the serial loop.
+//! threshold (rayon), with the same results as the serial loop; a parallel batch stops within
+//! [`crate::interrupt::POLL_EVERY`] rows of each worker when its caller raises the stop flag.
 
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
+use crate::interrupt::Interrupt;
 
 /// Below this many rows a batch runs on the calling thread: spawning costs more than it saves.
 pub const PARALLEL_THRESHOLD: usize = 256;
@@ -57,10 +59,14 @@ where
             got: format!("{} values", output.len()),
         });
     }
-    let wrap = |row: usize, e: Error| Error::Row {
-        row,
-        source: Box::new(e),
+    let wrap = |row: usize, e: Error| match e {
+        Error::Interrupted => e,
+        e => Error::Row {
+            row,
+            source: Box::new(e),
+        },
     };
+    let stop = Interrupt::current();
     if rows < PARALLEL_THRESHOLD {
         let mut data = init();
         for (row, y) in output.chunks_mut(out_width.max(1)).take(rows).enumerate() {
@@ -72,7 +78,10 @@ where
         .par_chunks_mut(out_width.max(1))
         .enumerate()
         .map_init(init, |data, (row, y)| {
-            f(data, row, y).err().map(|e| (row, e))
+            stop.poll(row)
+                .and_then(|()| f(data, row, y))
+                .err()
+                .map(|e| (row, e))
         })
         .find_map_first(|failure| failure);
     match first_error {

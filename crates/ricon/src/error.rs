@@ -73,6 +73,9 @@ pub enum Error {
     /// An error in one row of a batch call.
     #[error("row {row}: {source}")]
     Row { row: usize, source: Box<Error> },
+    /// The caller stopped the computation (see [`crate::interrupt`]).
+    #[error("interrupted")]
+    Interrupted,
 }
 
 impl Error {

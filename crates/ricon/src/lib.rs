@@ -11,6 +11,7 @@ pub mod arm;
 pub mod batch;
 pub mod control;
 pub mod error;
+pub mod interrupt;
 pub mod learning;
 pub mod mobile;
 pub mod sim;
