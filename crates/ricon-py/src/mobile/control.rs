@@ -15,7 +15,7 @@ use super::dynamics::PyMobileDynamics;
 use super::planning::planned;
 use super::pose;
 use super::trailer::PyTractorTrailer;
-use crate::convert::{rows, vector};
+use crate::convert::{lock, rows, vector};
 use crate::errors::{raise, IntoPy};
 
 /// The reduced dynamics a backstepping controller holds (shared with `MobileDynamics`).
@@ -33,8 +33,10 @@ pub struct PyUnicycleController {
 impl PyUnicycleController {
     /// [v, ω] for the measured `pose` at time t and the reference pose with its (v_r, ω_r).
     #[pyo3(signature = (t, pose, reference, v_r, omega_r))]
+    #[allow(clippy::too_many_arguments)]
     fn step(
         &self,
+        py: Python<'_>,
         t: f64,
         pose: &Bound<'_, PyAny>,
         reference: &Bound<'_, PyAny>,
@@ -44,9 +46,7 @@ impl PyUnicycleController {
         let p = super::pose(pose, "pose")?;
         let r = mc::RefPoint::new(super::pose(reference, "reference")?, v_r, omega_r);
         let mut out = [0.0; 2];
-        self.inner
-            .lock()
-            .expect("controller lock")
+        lock(py, &self.inner)
             .step(t, &p, &r, &mut out)
             .py_err()?;
         Ok(out)
@@ -54,12 +54,12 @@ impl PyUnicycleController {
 
     /// The Lyapunov function at the last step, where the law has one.
     #[getter]
-    fn lyapunov(&self) -> Option<f64> {
-        self.inner.lock().expect("controller lock").lyapunov()
+    fn lyapunov(&self, py: Python<'_>) -> Option<f64> {
+        lock(py, &self.inner).lyapunov()
     }
 
-    fn reset(&self) {
-        self.inner.lock().expect("controller lock").reset();
+    fn reset(&self, py: Python<'_>) {
+        lock(py, &self.inner).reset();
     }
 
     fn __repr__(&self) -> String {
@@ -121,19 +121,15 @@ pub struct PyPathFollower {
 #[pymethods]
 impl PyPathFollower {
     /// The steering angle φ for the rear-axle `pose` at speed v ≥ 0.
-    fn step(&self, pose: &Bound<'_, PyAny>, v: f64) -> PyResult<f64> {
+    fn step(&self, py: Python<'_>, pose: &Bound<'_, PyAny>, v: f64) -> PyResult<f64> {
         let p = super::pose(pose, "pose")?;
-        self.inner
-            .lock()
-            .expect("follower lock")
-            .step(&p, v)
-            .py_err()
+        lock(py, &self.inner).step(&p, v).py_err()
     }
 
     /// [s, d, θ̃] of the last step: arc length, signed lateral error and heading error.
     #[getter]
-    fn path_error(&self) -> [f64; 3] {
-        self.inner.lock().expect("follower lock").path_error()
+    fn path_error(&self, py: Python<'_>) -> [f64; 3] {
+        lock(py, &self.inner).path_error()
     }
 
     #[getter]
@@ -257,13 +253,9 @@ pub struct PyTrailerController {
 #[pymethods]
 impl PyTrailerController {
     /// [v₀, ω₀] for the state [x, y, θ₀ … θₙ].
-    fn step(&self, state: &Bound<'_, PyAny>) -> PyResult<[f64; 2]> {
+    fn step(&self, py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<[f64; 2]> {
         let x = vector(state, "state")?;
-        self.inner
-            .lock()
-            .expect("controller lock")
-            .step(&x)
-            .py_err()
+        lock(py, &self.inner).step(&x).py_err()
     }
 
     fn __repr__(&self) -> String {

@@ -13,7 +13,7 @@ use super::control::{
 use super::dynamics::PyMobileDynamics;
 use super::trailer::PyTractorTrailer;
 use super::{array1, array2, pose};
-use crate::convert::{input, rows, vector};
+use crate::convert::{input, lock, rows, vector};
 use crate::errors::{raise, IntoPy};
 
 /// Samples of a mobile run: t (K + 1,), q (K + 1, nq), nu (K + 1, nν), energy (K + 1,), and the
@@ -149,7 +149,7 @@ pub fn simulate_unicycle(
 ) -> PyResult<PyMobileRun> {
     let r = Reference::parse(reference)?;
     let p0 = pose(pose0, "pose0")?;
-    let mut guard = controller.inner.lock().expect("controller lock");
+    let mut guard = lock(py, &controller.inner);
     let c: &mut dyn UnicycleController = &mut **guard;
     let run = py
         .detach(|| ms::simulate_unicycle(c, &r.view(), &p0, dt))
@@ -169,7 +169,7 @@ pub fn simulate_car(
 ) -> PyResult<PyMobileRun> {
     let p0 = pose(pose0, "pose0")?;
     let car = follower.car;
-    let mut guard = follower.inner.lock().expect("follower lock");
+    let mut guard = lock(py, &follower.inner);
     let f: &mut dyn PathFollower = &mut **guard;
     let run = py
         .detach(|| ms::simulate_car(f, &car, speed, &p0, steps, dt))
@@ -188,7 +188,7 @@ pub fn simulate_trailer(
     dt: f64,
 ) -> PyResult<PyMobileRun> {
     let x0 = vector(state0, "state0")?;
-    let mut guard = controller.inner.lock().expect("controller lock");
+    let mut guard = lock(py, &controller.inner);
     let c: &mut dyn TrailerController = &mut **guard;
     let model = &trailer.inner;
     let run = py
@@ -211,7 +211,7 @@ pub fn simulate_dynamic(
 ) -> PyResult<PyMobileRun> {
     let r = Reference::parse(reference)?;
     let q0 = vector(q0, "q0")?;
-    let mut guard = controller.inner.lock().expect("controller lock");
+    let mut guard = lock(py, &controller.inner);
     let c: &mut Backstepping<Model> = &mut guard;
     let model = plant.inner.clone();
     let run = py
