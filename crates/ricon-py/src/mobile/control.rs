@@ -46,9 +46,7 @@ impl PyUnicycleController {
         let p = super::pose(pose, "pose")?;
         let r = mc::RefPoint::new(super::pose(reference, "reference")?, v_r, omega_r);
         let mut out = [0.0; 2];
-        lock(py, &self.inner)
-            .step(t, &p, &r, &mut out)
-            .py_err()?;
+        lock(py, &self.inner).step(t, &p, &r, &mut out).py_err()?;
         Ok(out)
     }
 
