@@ -127,3 +127,21 @@ def test_threads_give_serial_single_results(puma: ricon.ArmModel):
     for t in threads:
         t.join()
     assert failures == []
+
+
+def test_shared_controller_and_follower_in_simulations():
+    # A controller locked across a GIL release deadlocked a second thread that used it.
+    out = run_child(
+        """
+        from ricon import mobile, sim
+        from ricon.mobile import control
+        p = ricon.models.puma560()
+        ctrl = ricon.control.PDGravity(p, [100.0] * 6, [20.0] * 6)
+        def arm():
+            return sim.simulate(p, ctrl, p.qn, 1e-3, t_end=0.5).q[-1]
+        serial = arm()
+        res = in_threads(lambda: [arm() for _ in range(5)])
+        print(all(np.array_equal(r, serial) for rs in res for r in rs))
+        """
+    )
+    assert out.strip() == "True"
