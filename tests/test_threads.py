@@ -133,8 +133,7 @@ def test_shared_controller_and_follower_in_simulations():
     # A controller locked across a GIL release deadlocked a second thread that used it.
     out = run_child(
         """
-        from ricon import mobile, sim
-        from ricon.mobile import control
+        from ricon import sim
         p = ricon.models.puma560()
         ctrl = ricon.control.PDGravity(p, [100.0] * 6, [20.0] * 6)
         def arm():
