@@ -39,7 +39,7 @@ python-checks: develop
 examples: develop
 	@for f in examples/*.py; do echo "== $$f"; MPLBACKEND=Agg $(BIN)/python $$f || exit 1; done
 
-test: rust-checks python-checks examples
+test: rust-checks python-checks examples docs
 
 $(BENCH)/.ready: Makefile
 	$(PYTHON) -m venv $(BENCH)
@@ -61,3 +61,15 @@ bench: $(BENCH)/.ready
 
 clean:
 	rm -rf $(VENV) $(BENCH) $(OUT) target
+
+# The documentation site in docs/_build/html, warnings as errors, offline: the gallery runs
+# examples/ and the tutorials' `plot` blocks run as the pages build. Tools: pyproject's docs extra.
+$(BIN)/.docs-ready: $(BIN)/.ready pyproject.toml
+	$(BIN)/python -c "import tomllib; print(*tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']['docs'], sep='\n')" > $(VENV)/docs-requirements.txt
+	$(BIN)/python -m pip install --quiet -r $(VENV)/docs-requirements.txt
+	touch $@
+
+docs: develop $(BIN)/.docs-ready
+	MPLBACKEND=Agg $(BIN)/sphinx-build -W --keep-going -q -b html docs docs/_build/html
+
+.PHONY: docs

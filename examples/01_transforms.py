@@ -1,4 +1,7 @@
-"""Homogeneous transforms and orientation sets: compose, invert, convert, differentiate."""
+"""Transforms and orientation
+==========================
+
+Homogeneous transforms and orientation sets: compose, invert, convert, differentiate."""
 
 import numpy as np
 

@@ -1,4 +1,7 @@
-"""PUMA 560 forward kinematics, Jacobians and manipulability, single and batch."""
+"""PUMA 560 forward kinematics
+===========================
+
+PUMA 560 forward kinematics, Jacobians and manipulability, single and batch."""
 
 import time
 

@@ -1,4 +1,7 @@
-"""Closed-form PUMA 560 inverse kinematics: all eight branches, one branch, a parallel batch."""
+"""PUMA 560 inverse kinematics
+===========================
+
+Closed-form PUMA 560 inverse kinematics: all eight branches, one branch, a parallel batch."""
 
 import time
 

@@ -1,4 +1,7 @@
-"""Resolved-rate motion past the wrist singularity: plain vs singularity-robust inverse.
+"""Resolved-rate motion
+====================
+
+Resolved-rate motion past the wrist singularity: plain vs singularity-robust inverse.
 
 The tool moves along x with fixed orientation on a line passing 2 mm from a pose where the wrist
 is singular (q5 = 0). The plain inverse Jacobian asks joints 4 and 6 for a half turn in a few

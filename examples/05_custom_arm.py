@@ -1,4 +1,7 @@
-"""Describe your own arm: standard DH, modified DH, or URDF-style joint placements."""
+"""Your own arm
+============
+
+Describe your own arm: standard DH, modified DH, or URDF-style joint placements."""
 
 import numpy as np
 

@@ -1,4 +1,7 @@
-"""PUMA 560 dynamics: inverse and forward dynamics, M, C, g, energy, and the actuator model."""
+"""PUMA 560 dynamics
+=================
+
+PUMA 560 dynamics: inverse and forward dynamics, M, C, g, energy, and the actuator model."""
 
 import time
 

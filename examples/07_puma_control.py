@@ -1,4 +1,7 @@
-"""Closed-loop control of the PUMA 560: PD, PD + gravity and computed torque in ricon.sim."""
+"""PUMA 560 control
+================
+
+Closed-loop control of the PUMA 560: PD, PD + gravity and computed torque in ricon.sim."""
 
 import numpy as np
 

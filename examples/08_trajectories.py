@@ -1,4 +1,7 @@
-"""Joint and Cartesian trajectories for the PUMA 560: the 4-3-4 textbook case, time scheduling
+"""Trajectories
+============
+
+Joint and Cartesian trajectories for the PUMA 560: the 4-3-4 textbook case, time scheduling
 under limits, Taylor's bounded-deviation line, and a taught program executed in simulation."""
 
 from pathlib import Path

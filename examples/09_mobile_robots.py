@@ -1,4 +1,7 @@
-"""Wheeled mobile robots: Uranus wheel rates, a car's Ackermann angles, dead reckoning with a
+"""Wheeled robots
+==============
+
+Wheeled mobile robots: Uranus wheel rates, a car's Ackermann angles, dead reckoning with a
 slip detector, and the reduced dynamics of a differential drive."""
 
 import numpy as np

@@ -1,4 +1,7 @@
-"""Learning control: ILC on the PUMA 560 trial after trial, lifted ILC on a scalar plant, and a
+"""Learning control
+================
+
+Learning control: ILC on the PUMA 560 trial after trial, lifted ILC on a scalar plant, and a
 CMAC learning a function and the arm's feed-forward."""
 
 import numpy as np

@@ -1,4 +1,7 @@
-"""Wheeled-robot planning and control: a cubic-spiral path followed by a car, Kanayama tracking
+"""Wheeled-robot planning and control
+==================================
+
+Wheeled-robot planning and control: a cubic-spiral path followed by a car, Kanayama tracking
 of a figure eight, Dubins and Reeds–Shepp paths, a tractor with two trailers, and backstepping on
 the dynamic model."""
 

@@ -1,4 +1,7 @@
-"""Bring your own arm: URDF in and out, numeric IK with a posture, look-up tables, calibration."""
+"""Any arm: URDF, numeric IK, calibration
+======================================
+
+Bring your own arm: URDF in and out, numeric IK with a posture, look-up tables, calibration."""
 
 import pathlib
 import tempfile
