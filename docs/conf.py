@@ -40,6 +40,9 @@ html_theme_options = {"navigation_with_keys": False, "show_toc_level": 2}
 
 autodoc_default_options = {"members": True, "undoc-members": True}
 autodoc_member_order = "bysource"
+# Signatures without type hints: the docstrings give shapes and units, which numpy's ArrayLike
+# unions would only bury.
+autodoc_typehints = "none"
 napoleon_google_docstring = False
 
 # Tutorial snippets: shown with their source, run in a fresh namespace per block.
@@ -49,7 +52,7 @@ plot_html_show_formats = False
 plot_formats = [("png", 90)]
 # Snippets run from the repository root, so they read data/ as a user's checkout would.
 plot_working_directory = str(Path(__file__).resolve().parents[1])
-plot_rcparams = {"figure.figsize": (6.4, 3.6)}
+plot_rcparams = {"figure.figsize": (6.4, 3.6), "figure.autolayout": True}
 
 sphinx_gallery_conf = {
     "examples_dirs": "../examples",
