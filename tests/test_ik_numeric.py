@@ -18,7 +18,7 @@ def test_numeric_matches_the_closed_form_from_a_nearby_seed():
     q = rng.uniform(np.maximum(limits[:, 0], -3) * 0.8, np.minimum(limits[:, 1], 3) * 0.8)
     t = PUMA.forward_kinematics(q)
     s = PUMA.inverse_kinematics_numeric(t, q + 0.05)
-    assert s.success and s.reason == ""
+    assert s.success and s.reason == "" and s.status == "converged"
     assert s.position_error <= 1e-10 and s.rotation_error <= 1e-10
     closed = PUMA.inverse_kinematics_all(t)
     nearest = min(closed, key=lambda b: np.linalg.norm(np.angle(np.exp(1j * (b.q - q)))))
@@ -43,6 +43,8 @@ def test_batches_warm_starts_and_masks():
     far[0, 3] = 5.0
     miss = PUMA.inverse_kinematics_numeric(far)
     assert not miss.success and "did not converge" in miss.reason
+    assert miss.status == "iteration_limit"
+    assert cold.status == ["converged"] * 300
 
 
 def test_bad_input():

@@ -1,7 +1,7 @@
 """Type stubs of the native extension (checked against it by mypy.stubtest in `make test`)."""
 
 import os
-from typing import Any, ClassVar, final
+from typing import Any, ClassVar, Literal, final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -935,6 +935,13 @@ class NumericIKSolution:
     def q(self) -> F64: ...
     @property
     def success(self) -> Any: ...
+    @property
+    def status(
+        self,
+    ) -> (
+        Literal["converged", "iteration_limit", "stalled"]
+        | list[Literal["converged", "iteration_limit", "stalled"]]
+    ): ...
     @property
     def position_error(self) -> Any: ...
     @property

@@ -427,3 +427,9 @@ pub fn vec_array<T: numpy::Element>(
         .into_any()
         .unbind())
 }
+
+/// Counts as a numpy int64 vector (signed, so differences of counts stay meaningful).
+pub fn count_array(py: Python<'_>, counts: &[usize]) -> PyResult<Py<PyAny>> {
+    let v: Vec<i64> = counts.iter().map(|&c| c as i64).collect();
+    vec_array(py, v, &[counts.len()])
+}

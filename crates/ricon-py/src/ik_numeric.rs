@@ -2,24 +2,60 @@
 
 use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
-use ricon::arm::ik::numeric::{batch_width, solve_batch};
-use ricon::arm::ik::{Damping, NumericOptions, Posture};
+use ricon::arm::ik::numeric::solve_batch;
+use ricon::arm::ik::{Damping, NumericOptions, NumericResults, Posture, PostureGoal};
 
 use crate::arm::PyArmModel;
-use crate::convert::{input, vec_array, vector};
-use crate::errors::{raise, IntoPy};
+use crate::convert::{batch_of, count_array, input, vec_array, vector};
+use crate::errors::IntoPy;
 
-/// A numeric IK solution: q, success, position_error (m), rotation_error (rad), iterations (over
-/// all starts), starts and reason ("" on success); arrays with a leading N for a batch.
+/// A numeric IK solution: q, success, status ("converged", "iteration_limit" or "stalled"),
+/// position_error (m), rotation_error (rad), iterations (over all starts), starts and reason ("" on
+/// success); arrays (status and reason lists) with a leading N for a batch.
 #[pyclass(name = "NumericIKSolution", module = "ricon", frozen, get_all)]
 pub struct PyNumericSolution {
     q: Py<PyAny>,
     success: Py<PyAny>,
+    status: Py<PyAny>,
     position_error: Py<PyAny>,
     rotation_error: Py<PyAny>,
     iterations: Py<PyAny>,
     starts: Py<PyAny>,
     reason: Py<PyAny>,
+}
+
+impl PyNumericSolution {
+    /// The results as arrays with a leading N for a batch of `batch`, or scalars for one target.
+    fn new(py: Python<'_>, res: NumericResults, batch: Option<usize>) -> PyResult<Self> {
+        let count = res.status.len();
+        let dims = |item: &[usize]| -> Vec<usize> {
+            batch.iter().copied().chain(item.iter().copied()).collect()
+        };
+        let field = |v: Py<PyAny>| -> PyResult<Py<PyAny>> {
+            match batch {
+                Some(_) => Ok(v),
+                None => Ok(v.bind(py).get_item(0)?.unbind()),
+            }
+        };
+        let n = res.q.len() / count.max(1);
+        let success = res.success();
+        let status: Vec<&str> = res.status.iter().map(|s| s.name()).collect();
+        let reason: Vec<String> = res
+            .reason
+            .into_iter()
+            .map(Option::unwrap_or_default)
+            .collect();
+        Ok(PyNumericSolution {
+            q: vec_array(py, res.q, &dims(&[n]))?,
+            success: field(vec_array(py, success, &[count])?)?,
+            status: field(status.into_pyobject(py)?.into_any().unbind())?,
+            position_error: field(vec_array(py, res.position_error, &[count])?)?,
+            rotation_error: field(vec_array(py, res.rotation_error, &[count])?)?,
+            iterations: field(count_array(py, &res.iterations)?)?,
+            starts: field(count_array(py, &res.starts)?)?,
+            reason: field(reason.into_pyobject(py)?.into_any().unbind())?,
+        })
+    }
 }
 
 #[pymethods]
@@ -34,59 +70,6 @@ impl PyNumericSolution {
             show(&self.rotation_error)?,
             show(&self.iterations)?
         ))
-    }
-}
-
-fn damping(kind: &str, value: Option<f64>) -> PyResult<Damping> {
-    Ok(match kind {
-        "sugihara" => Damping::Sugihara {
-            bias: value.unwrap_or(1e-9),
-        },
-        "chan" => Damping::Chan {
-            gain: value.unwrap_or(1.0),
-        },
-        "wampler" => Damping::Wampler {
-            lambda: value.unwrap_or(1e-4),
-        },
-        other => {
-            return Err(raise(
-                "ArgumentError",
-                format!("damping: expected \"sugihara\", \"chan\" or \"wampler\", got {other:?}"),
-            ))
-        }
-    })
-}
-
-impl PyArmModel {
-    /// The null-space goal: None, "limits" or a rest posture, with optional weights.
-    fn posture(
-        &self,
-        goal: Option<&Bound<'_, PyAny>>,
-        weights: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<Option<Posture>> {
-        let Some(goal) = goal else {
-            return match weights {
-                None => Ok(None),
-                Some(_) => Err(raise(
-                    "ArgumentError",
-                    "posture_weights: given without a posture".into(),
-                )),
-            };
-        };
-        let mut posture = match goal.extract::<String>() {
-            Ok(name) if name == "limits" => Posture::limits_centre(&self.model),
-            Ok(other) => {
-                return Err(raise(
-                    "ArgumentError",
-                    format!("posture: expected \"limits\" or a rest posture (n,), got {other:?}"),
-                ))
-            }
-            Err(_) => Posture::rest(&vector(goal, "posture")?),
-        };
-        if let Some(w) = weights {
-            posture.weights = vector(w, "posture_weights")?;
-        }
-        Ok(Some(posture))
     }
 }
 
@@ -120,7 +103,15 @@ impl PyArmModel {
         posture: Option<&Bound<'_, PyAny>>,
         posture_weights: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyNumericSolution> {
-        let n = self.model.dof();
+        let posture_name = posture.and_then(|p| p.extract::<String>().ok());
+        let goal = match (posture, &posture_name) {
+            (None, _) => None,
+            (Some(_), Some(name)) => Some(PostureGoal::Named(name)),
+            (Some(p), None) => Some(PostureGoal::Rest(vector(p, "posture")?)),
+        };
+        let weights = posture_weights
+            .map(|w| vector(w, "posture_weights"))
+            .transpose()?;
         let options = NumericOptions {
             position_tolerance,
             rotation_tolerance,
@@ -129,68 +120,19 @@ impl PyArmModel {
             seed,
             mask: mask.unwrap_or([true; 6]),
             respect_limits,
-            damping: self::damping(damping, damping_value)?,
-            posture: self.posture(posture, posture_weights)?,
+            damping: Damping::named(damping, damping_value).py_err()?,
+            posture: Posture::choose(&self.model, goal, weights).py_err()?,
         };
         let targets = input(t, "T")?;
-        let batch = match targets.shape() {
-            [4, 4] => None,
-            [k, 4, 4] => Some(*k),
-            other => {
-                return Err(raise(
-                    "ShapeError",
-                    format!("T: expected (4, 4) or (N, 4, 4), got {other:?}"),
-                ))
-            }
-        };
+        let batch = batch_of("T", targets.shape(), &[4, 4])?;
         let seeds = match q0 {
-            None => vec![0.0; n],
+            None => vec![0.0; self.model.dof()],
             Some(q) => input(q, "q0")?.as_slice()?.to_vec(),
         };
-        let count = batch.unwrap_or(1);
-        let w = batch_width(n);
-        let mut out = vec![0.0; count * w];
         let (model, ts) = (&self.model, targets.as_slice()?);
-        py.detach(|| solve_batch(model, ts, &seeds, &options, warm_start, &mut out))
+        let res = py
+            .detach(|| solve_batch(model, ts, &seeds, &options, warm_start))
             .py_err()?;
-        let column = |c: usize| -> Vec<f64> { out.chunks(w).map(|r| r[n + c]).collect() };
-        let q: Vec<f64> = out.chunks(w).flat_map(|r| r[..n].to_vec()).collect();
-        let success: Vec<bool> = column(0).iter().map(|s| *s == 1.0).collect();
-        let (pos, rot) = (column(1), column(2));
-        let reason: Vec<String> = (0..count)
-            .map(|i| {
-                if success[i] {
-                    String::new()
-                } else {
-                    format!(
-                        "did not converge: position error {:.3e} m (tolerance {position_tolerance:.1e}), rotation error {:.3e} rad (tolerance {rotation_tolerance:.1e})",
-                        pos[i], rot[i]
-                    )
-                }
-            })
-            .collect();
-        let ints = |c: usize| -> Vec<i64> { column(c).iter().map(|x| *x as i64).collect() };
-        let (iterations, starts) = (ints(3), ints(4));
-        let one = |v: Py<PyAny>| -> PyResult<Py<PyAny>> { Ok(v.bind(py).get_item(0)?.unbind()) };
-        let shape = |dims: &[usize]| -> Vec<usize> {
-            match batch {
-                Some(k) => [&[k][..], dims].concat(),
-                None => dims.to_vec(),
-            }
-        };
-        let wrap = |v: Py<PyAny>| if batch.is_some() { Ok(v) } else { one(v) };
-        Ok(PyNumericSolution {
-            q: vec_array(py, q, &shape(&[n]))?,
-            success: wrap(vec_array(py, success, &[count])?)?,
-            position_error: wrap(vec_array(py, pos, &[count])?)?,
-            rotation_error: wrap(vec_array(py, rot, &[count])?)?,
-            iterations: wrap(vec_array(py, iterations, &[count])?)?,
-            starts: wrap(vec_array(py, starts, &[count])?)?,
-            reason: if batch.is_some() {
-                reason.into_pyobject(py)?.into_any().unbind()
-            } else {
-                reason[0].clone().into_pyobject(py)?.into_any().unbind()
-            },
-        })
+        PyNumericSolution::new(py, res, batch)
     }
 }

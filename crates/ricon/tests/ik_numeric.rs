@@ -12,7 +12,7 @@ use nalgebra::Matrix4;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use ricon::arm::ik::numeric::solve;
-use ricon::arm::ik::{IkOptions, NumericOptions, Posture, Puma560Ik};
+use ricon::arm::ik::{IkOptions, NumericIkStatus, NumericOptions, Posture, Puma560Ik};
 use ricon::arm::models::puma560;
 use ricon::arm::{forward_kinematics, jacobian, ArmData, ArmModel, Frame, JointKind, Link};
 use ricon::Error;
@@ -44,7 +44,7 @@ fn numeric_ik_agrees_with_the_closed_form_branch_nearest_its_seed() {
         let t: Matrix4<f64> = forward_kinematics(&puma, &mut data, &truth).unwrap();
         let seed: Vec<f64> = truth.iter().map(|q| q + rng.gen_range(-0.1..0.1)).collect();
         let s = solve(&puma, &mut data, &t, &seed, &options).unwrap();
-        assert!(s.success, "{:?}", s.reason);
+        assert!(s.success(), "{:?}", s.reason);
         assert!(s.position_error <= 1e-10 && s.rotation_error <= 1e-10);
         // The nearest closed-form branch to the seed, by wrapped joint distance.
         let branches = closed
@@ -86,7 +86,7 @@ fn random_starts_with_restarts_meet_the_tolerance() {
         let t = forward_kinematics(&puma, &mut data, &truth).unwrap();
         let start = within_limits(&puma, &mut rng);
         let s = solve(&puma, &mut data, &t, &start, &options).unwrap();
-        if s.success {
+        if s.success() {
             solved += 1;
             let back = forward_kinematics(&puma, &mut data, &s.q).unwrap();
             assert!((back - t).fixed_view::<3, 1>(0, 3).norm() < 1e-9);
@@ -110,7 +110,16 @@ fn unreachable_targets_fail_with_a_reason_and_the_mask_frees_directions() {
         &NumericOptions::default(),
     )
     .unwrap();
-    assert!(!s.success && s.reason.unwrap().contains("did not converge"));
+    assert!(!s.success() && s.reason.unwrap().contains("did not converge"));
+    assert_eq!(s.status, NumericIkStatus::IterationLimit);
+    // Given time, the descent settles at the closest reach and no step lowers the error.
+    let patient = NumericOptions {
+        max_iterations: 10_000,
+        ..NumericOptions::default()
+    };
+    let s = solve(&puma, &mut data, &far, &[0.0; 6], &patient).unwrap();
+    assert_eq!(s.status, NumericIkStatus::Stalled, "{s:?}");
+    assert!(s.iterations < 10_000);
     // Position only: any orientation, the point reached to 1e-10.
     let mut point = Matrix4::identity();
     point
@@ -121,7 +130,7 @@ fn unreachable_targets_fail_with_a_reason_and_the_mask_frees_directions() {
         ..NumericOptions::default()
     };
     let s = solve(&puma, &mut data, &point, &[0.1; 6], &options).unwrap();
-    assert!(s.success, "{:?}", s.reason);
+    assert!(s.success(), "{:?}", s.reason);
     let t = forward_kinematics(&puma, &mut data, &s.q).unwrap();
     assert!((t.fixed_view::<3, 1>(0, 3) - point.fixed_view::<3, 1>(0, 3)).norm() < 1e-10);
 }
@@ -140,7 +149,7 @@ fn a_redundant_arm_is_solved() {
         let truth: Vec<f64> = (0..arm.dof()).map(|_| rng.gen_range(-1.0..1.0)).collect();
         let t = forward_kinematics(&arm, &mut data, &truth).unwrap();
         let s = solve(&arm, &mut data, &t, &vec![0.0; arm.dof()], &options).unwrap();
-        assert!(s.success, "{:?}", s.reason);
+        assert!(s.success(), "{:?}", s.reason);
     }
 }
 
@@ -169,7 +178,7 @@ fn bad_input_is_refused() {
 
 #[test]
 fn the_batch_equals_single_solves_and_warm_starts_save_iterations() {
-    use ricon::arm::ik::numeric::{batch_width, solve_batch};
+    use ricon::arm::ik::numeric::solve_batch;
     let puma = puma560();
     let mut data = ArmData::new(&puma);
     // 400 poses along a joint-space line.
@@ -185,18 +194,23 @@ fn the_batch_equals_single_solves_and_warm_starts_save_iterations() {
         targets.extend(t.transpose().iter().copied());
     }
     let o = NumericOptions::default();
-    let w = batch_width(6);
-    let mut cold = vec![0.0; 400 * w];
-    solve_batch(&puma, &targets, &a, &o, false, &mut cold).unwrap();
-    for (i, row) in cold.chunks(w).enumerate().step_by(37) {
+    let cold = solve_batch(&puma, &targets, &a, &o, false).unwrap();
+    for (i, q) in cold.q.chunks(6).enumerate().step_by(37) {
         let t = Matrix4::from_row_slice(&targets[16 * i..16 * i + 16]);
         let s = solve(&puma, &mut data, &t, &a, &o).unwrap();
-        assert_eq!(&row[..6], s.q.as_slice());
+        assert_eq!(q, s.q.as_slice());
+        assert_eq!(
+            (cold.status[i], cold.iterations[i], cold.starts[i]),
+            (s.status, s.iterations, s.starts)
+        );
+        assert_eq!(
+            (cold.position_error[i], cold.rotation_error[i]),
+            (s.position_error, s.rotation_error)
+        );
     }
-    let mut warm = vec![0.0; 400 * w];
-    solve_batch(&puma, &targets, &a, &o, true, &mut warm).unwrap();
-    let iterations = |rows: &[f64]| rows.chunks(w).map(|r| r[9]).sum::<f64>();
-    assert!(warm.chunks(w).all(|r| r[6] == 1.0));
+    let warm = solve_batch(&puma, &targets, &a, &o, true).unwrap();
+    let iterations = |r: &ricon::arm::ik::NumericResults| r.iterations.iter().sum::<usize>() as f64;
+    assert!(warm.success().iter().all(|s| *s));
     assert!(iterations(&warm) < 0.5 * iterations(&cold));
 }
 
@@ -227,7 +241,7 @@ fn a_posture_reaches_the_brute_force_optimum_of_a_planar_self_motion() {
         ..NumericOptions::default()
     };
     let s = solve(&arm, &mut data, &target, &[0.0, 0.5, 0.5], &options).unwrap();
-    assert!(s.success && s.position_error < 1e-10, "{s:?}");
+    assert!(s.success() && s.position_error < 1e-10, "{s:?}");
     let plain = NumericOptions {
         posture: None,
         ..options.clone()
@@ -266,7 +280,7 @@ fn a_posture_is_stationary_in_the_null_space_and_limits_keep_the_arm_central() {
             ..NumericOptions::default()
         };
         let s = solve(&arm, &mut data, &target, &q, &options).unwrap();
-        assert!(s.success, "{s:?}");
+        assert!(s.success(), "{s:?}");
         // The self-motion direction is the right singular vector of J (padded square with a
         // zero row) for the zero singular value: the cost gradient has no component along it.
         let j = jacobian(&arm, &mut data, &s.q, Frame::Base)
@@ -299,7 +313,7 @@ fn a_posture_is_stationary_in_the_null_space_and_limits_keep_the_arm_central() {
             ..NumericOptions::default()
         };
         let s = solve(&limited, &mut data, &target, &q, &options).unwrap();
-        assert!(s.success);
+        assert!(s.success());
         assert!(posture_cost(&centre, &s.q) <= posture_cost(&centre, &q) + 1e-12);
     }
 }

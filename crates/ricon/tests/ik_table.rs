@@ -61,8 +61,8 @@ fn table_seeds_beat_random_starts() {
             .collect();
         let a = solve(&puma, &mut data, &t, table.seed(&t).unwrap(), &options).unwrap();
         let b = solve(&puma, &mut data, &t, &start, &options).unwrap();
-        seeded += usize::from(a.success);
-        random += usize::from(b.success);
+        seeded += usize::from(a.success());
+        random += usize::from(b.success());
         seeded_iterations += a.iterations;
         random_iterations += b.iterations;
     }

@@ -394,7 +394,7 @@ pub fn compensate(nominal: &ArmModel, real: &ArmModel, q: &[f64]) -> Result<Vec<
         ..NumericOptions::default()
     };
     let s = solve(real, &mut ArmData::new(real), &target, q, &options)?;
-    if !s.success {
+    if !s.success() {
         return Err(Error::Unreachable {
             reason: s.reason.unwrap_or_default(),
         });

@@ -4,6 +4,8 @@ pub mod numeric;
 pub mod puma560;
 pub mod table;
 
-pub use numeric::{Damping, NumericOptions, NumericSolution, Posture};
+pub use numeric::{
+    Damping, NumericIkStatus, NumericOptions, NumericResults, NumericSolution, Posture, PostureGoal,
+};
 pub use puma560::{pose_error, Config, Failure, IkOptions, IkResults, IkSolution, Puma560Ik};
 pub use table::{SeedTable, SinCosTable};

@@ -30,12 +30,57 @@ use crate::error::{check_vector, invalid, Error, Result};
 use crate::spatial::transform::ROTATION_TOLERANCE;
 use crate::spatial::{angle_axis, check_transform};
 
-/// The damping law of the least-squares step.
+/// The damping law of the least-squares step (λ added to the diagonal of JᵀWJ).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Damping {
+    /// λ = E + `bias` (Sugihara 2011).
     Sugihara { bias: f64 },
+    /// λ = `gain`·E (Chan & Lawrence 1988).
     Chan { gain: f64 },
+    /// λ = `lambda`, constant (Wampler 1986).
     Wampler { lambda: f64 },
+}
+
+impl Damping {
+    /// The law called `name` ("sugihara", "chan" or "wampler") with parameter `value`, or its
+    /// default when `None`: bias 1e-9 (a larger one stalls near the elbow singularity, see the
+    /// design notes), gain 1, λ = 1e-4.
+    pub fn named(name: &str, value: Option<f64>) -> Result<Damping> {
+        Ok(match name {
+            "sugihara" => Damping::Sugihara {
+                bias: value.unwrap_or(1e-9),
+            },
+            "chan" => Damping::Chan {
+                gain: value.unwrap_or(1.0),
+            },
+            "wampler" => Damping::Wampler {
+                lambda: value.unwrap_or(1e-4),
+            },
+            other => {
+                return Err(invalid(
+                    "damping",
+                    "\"sugihara\", \"chan\" or \"wampler\"",
+                    format!("{other:?}"),
+                ))
+            }
+        })
+    }
+
+    /// λ at the pose-error energy E (before the LM boost).
+    #[inline]
+    fn lambda(&self, energy: f64) -> f64 {
+        match *self {
+            Damping::Sugihara { bias } => energy + bias,
+            Damping::Chan { gain } => gain * energy,
+            Damping::Wampler { lambda } => lambda,
+        }
+    }
+}
+
+impl Default for Damping {
+    fn default() -> Self {
+        Damping::named("sugihara", None).expect("a known damping law")
+    }
 }
 
 /// Settings of a numeric solve.
@@ -65,6 +110,13 @@ pub struct Posture {
     pub weights: Vec<f64>,
 }
 
+/// A posture goal as a caller names it: a named goal or a rest posture (n, rad or m).
+#[derive(Debug, Clone, PartialEq)]
+pub enum PostureGoal<'a> {
+    Named(&'a str),
+    Rest(Vec<f64>),
+}
+
 impl Posture {
     /// Stay close to `rest`, every joint weighted alike.
     pub fn rest(rest: &[f64]) -> Self {
@@ -90,6 +142,39 @@ impl Posture {
             })
             .unzip();
         Posture { goal, weights }
+    }
+
+    /// The posture a caller asked for: none, the goal called `name` (only "limits", the centre
+    /// of the joint ranges) or a rest posture, with per-joint `weights` replacing its own.
+    /// Weights without a goal are an error.
+    pub fn choose(
+        model: &ArmModel,
+        goal: Option<PostureGoal>,
+        weights: Option<Vec<f64>>,
+    ) -> Result<Option<Posture>> {
+        let mut posture = match goal {
+            None if weights.is_some() => {
+                return Err(invalid(
+                    "posture_weights",
+                    "a posture to weight",
+                    "weights without a posture",
+                ))
+            }
+            None => return Ok(None),
+            Some(PostureGoal::Named("limits")) => Posture::limits_centre(model),
+            Some(PostureGoal::Named(other)) => {
+                return Err(invalid(
+                    "posture",
+                    "\"limits\" or a rest posture (n,)",
+                    format!("{other:?}"),
+                ))
+            }
+            Some(PostureGoal::Rest(rest)) => Posture::rest(&rest),
+        };
+        if let Some(w) = weights {
+            posture.weights = w;
+        }
+        Ok(Some(posture))
     }
 
     fn check(&self, n: usize) -> Result<()> {
@@ -184,23 +269,64 @@ impl Default for NumericOptions {
             seed: 0,
             mask: [true; 6],
             respect_limits: true,
-            damping: Damping::Sugihara { bias: 1e-9 },
+            damping: Damping::default(),
             posture: None,
         }
     }
 }
 
-/// A numeric solution: joints, whether both tolerances were met, the residuals, the iterations
-/// spent (all starts), the starts used, and why it failed.
+/// How a numeric solve ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum NumericIkStatus {
+    /// Both tolerances are met.
+    Converged,
+    /// The iterations of every start ran out with the task unmet.
+    IterationLimit,
+    /// No step lowered the error even with the damping boosted by 1e12 (a local minimum, or a
+    /// target out of reach).
+    Stalled,
+}
+
+impl NumericIkStatus {
+    /// Every status, in the order of [`NumericIkStatus::name`]'s codes.
+    pub const ALL: [NumericIkStatus; 3] = [
+        NumericIkStatus::Converged,
+        NumericIkStatus::IterationLimit,
+        NumericIkStatus::Stalled,
+    ];
+
+    /// The snake-case name: "converged", "iteration_limit" or "stalled".
+    pub fn name(&self) -> &'static str {
+        match self {
+            NumericIkStatus::Converged => "converged",
+            NumericIkStatus::IterationLimit => "iteration_limit",
+            NumericIkStatus::Stalled => "stalled",
+        }
+    }
+}
+
+/// A numeric solution: joints, how the solve ended, the residuals, the iterations spent (all
+/// starts), the starts used, and why it failed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NumericSolution {
+    /// Joint values (n; rad or m).
     pub q: Vec<f64>,
-    pub success: bool,
+    /// The status of the best start (the converged one when any did).
+    pub status: NumericIkStatus,
+    /// Masked position error (m) and rotation error (rad) of `q` against the target.
     pub position_error: f64,
     pub rotation_error: f64,
     pub iterations: usize,
     pub starts: usize,
+    /// The failure with its residuals and tolerances; `None` when converged.
     pub reason: Option<String>,
+}
+
+impl NumericSolution {
+    /// Whether both tolerances were met.
+    pub fn success(&self) -> bool {
+        self.status == NumericIkStatus::Converged
+    }
 }
 
 impl NumericOptions {
@@ -287,14 +413,19 @@ pub fn solve(
         } else {
             random_q(model, &mut rng)
         };
-        let mut s = descend(model, data, target, q, options)?;
+        let mut s = Descent {
+            model,
+            target,
+            o: options,
+        }
+        .run(data, q)?;
         iterations += s.iterations;
         s.iterations = iterations;
         s.starts = start + 1;
         let better = best.as_ref().is_none_or(|b| {
             s.position_error + s.rotation_error < b.position_error + b.rotation_error
         });
-        if s.success {
+        if s.success() {
             return Ok(s);
         }
         if better {
@@ -345,146 +476,252 @@ fn masked_jacobian(
     Ok(jm)
 }
 
-/// One damped least-squares descent from `q`.
-fn descend(
-    model: &ArmModel,
-    data: &mut ArmData,
-    target: &Matrix4<f64>,
-    mut q: Vec<f64>,
-    o: &NumericOptions,
-) -> Result<NumericSolution> {
-    let n = model.dof();
-    let clamp = |q: &mut [f64]| {
-        if o.respect_limits {
-            for (x, l) in q.iter_mut().zip(model.links()) {
+/// The iterate of a descent: joints, masked pose error e (6), its position and rotation parts
+/// and the energy E = ½eᵀe.
+#[derive(Clone)]
+struct Iterate {
+    q: Vec<f64>,
+    e: DVector<f64>,
+    pos: f64,
+    rot: f64,
+    energy: f64,
+}
+
+/// One damped least-squares descent for one target: the problem's constants, and its named
+/// steps (the LM step, freezing joints on their limits, the posture step).
+struct Descent<'a> {
+    model: &'a ArmModel,
+    target: &'a Matrix4<f64>,
+    o: &'a NumericOptions,
+}
+
+impl Descent<'_> {
+    /// Clamp `q` into the joint limits when they are respected.
+    fn clamp(&self, q: &mut [f64]) {
+        if self.o.respect_limits {
+            for (x, l) in q.iter_mut().zip(self.model.links()) {
                 *x = x.clamp(l.limits.0, l.limits.1);
             }
         }
-    };
-    clamp(&mut q);
-    let mut e = DVector::zeros(6);
-    let mut trial_e = DVector::zeros(6);
-    let (mut pos, mut rot) = pose_error(model, data, &q, target, &o.mask, &mut e)?;
-    let mut energy = 0.5 * e.norm_squared();
-    let mut trial = vec![0.0; n];
-    let mut boost = 1.0;
-    let mut it = 0;
-    let met = |pos: f64, rot: f64| pos <= o.position_tolerance && rot <= o.rotation_tolerance;
-    // The last configuration that met the task, should a posture step leave it unmet at the end.
-    let mut last_met: Option<(Vec<f64>, f64, f64)> = None;
-    while it < o.max_iterations {
-        if met(pos, rot) {
-            let Some(posture) = &o.posture else { break };
-            it += 1;
-            let dq = posture.step(model, data, &q, &o.mask)?;
-            if dq.norm() < 1e-10 {
-                break;
-            }
-            last_met = Some((q.clone(), pos, rot));
-            for i in 0..n {
-                q[i] += dq[i];
-            }
-            clamp(&mut q);
-            (pos, rot) = pose_error(model, data, &q, target, &o.mask, &mut e)?;
-            energy = 0.5 * e.norm_squared();
-            boost = 1.0;
-            continue;
+    }
+
+    /// `q` with its pose error, written over `at`'s storage.
+    fn evaluate(&self, data: &mut ArmData, at: &mut Iterate) -> Result<()> {
+        let mask = &self.o.mask;
+        (at.pos, at.rot) = pose_error(self.model, data, &at.q, self.target, mask, &mut at.e)?;
+        at.energy = 0.5 * at.e.norm_squared();
+        Ok(())
+    }
+
+    fn met(&self, at: &Iterate) -> bool {
+        at.pos <= self.o.position_tolerance && at.rot <= self.o.rotation_tolerance
+    }
+
+    /// The damped least-squares step Δq = (JᵀJ + λI)⁻¹Jᵀe for the masked Jacobian `jm`, or
+    /// `None` when the normal matrix is not positive definite.
+    fn lm_step(&self, jm: &DMatrix<f64>, e: &DVector<f64>, lambda: f64) -> Option<DVector<f64>> {
+        let mut a = jm.tr_mul(jm);
+        for i in 0..jm.ncols() {
+            a[(i, i)] += lambda.max(f64::MIN_POSITIVE);
         }
-        it += 1;
-        let mut jm = masked_jacobian(model, data, &q, &o.mask)?;
-        let lambda = boost
-            * match o.damping {
-                Damping::Sugihara { bias } => energy + bias,
-                Damping::Chan { gain } => gain * energy,
-                Damping::Wampler { lambda } => lambda,
-            };
-        let solve = |jm: &DMatrix<f64>| {
-            let mut a = jm.tr_mul(jm);
-            for i in 0..n {
-                a[(i, i)] += lambda.max(f64::MIN_POSITIVE);
+        a.cholesky().map(|c| c.solve(&jm.tr_mul(e)))
+    }
+
+    /// Zero the columns of `jm` of joints resting on a limit that `step` pushes further out;
+    /// whether any was. Re-solving without them lets the other joints take up their share,
+    /// where a clamped step would leave the pose error where it was.
+    fn freeze_limits(&self, q: &[f64], step: &DVector<f64>, jm: &mut DMatrix<f64>) -> bool {
+        let mut frozen = false;
+        for (i, l) in self.model.links().iter().enumerate() {
+            if (q[i] <= l.limits.0 && step[i] < 0.0) || (q[i] >= l.limits.1 && step[i] > 0.0) {
+                jm.column_mut(i).fill(0.0);
+                frozen = true;
             }
-            a.cholesky().map(|c| c.solve(&jm.tr_mul(&e)))
+        }
+        frozen
+    }
+
+    /// The step of one task iteration at `at` with the damping boosted by `boost`: LM, then
+    /// re-solved with the joints on their limits frozen. `None` when a normal matrix fails.
+    fn task_step(
+        &self,
+        data: &mut ArmData,
+        at: &Iterate,
+        boost: f64,
+    ) -> Result<Option<DVector<f64>>> {
+        let mut jm = masked_jacobian(self.model, data, &at.q, &self.o.mask)?;
+        let lambda = boost * self.o.damping.lambda(at.energy);
+        let Some(step) = self.lm_step(&jm, &at.e, lambda) else {
+            return Ok(None);
         };
-        let Some(mut step) = solve(&jm) else {
-            boost *= 10.0;
-            continue;
+        if self.o.respect_limits && self.freeze_limits(&at.q, &step, &mut jm) {
+            return Ok(self.lm_step(&jm, &at.e, lambda));
+        }
+        Ok(Some(step))
+    }
+
+    /// One posture step from `at`, where the task is met, re-evaluating the pose error; false
+    /// (and `at` unchanged) when the step is below 1e-10, the posture settled.
+    fn posture_step(
+        &self,
+        data: &mut ArmData,
+        posture: &Posture,
+        at: &mut Iterate,
+    ) -> Result<bool> {
+        let dq = posture.step(self.model, data, &at.q, &self.o.mask)?;
+        if dq.norm() < 1e-10 {
+            return Ok(false);
+        }
+        for (q, d) in at.q.iter_mut().zip(dq.iter()) {
+            *q += d;
+        }
+        self.clamp(&mut at.q);
+        self.evaluate(data, at)?;
+        Ok(true)
+    }
+
+    /// Run from `q` until the task is met (and the posture, if any, settled), the iterations run
+    /// out or no step lowers the error.
+    fn run(&self, data: &mut ArmData, mut q: Vec<f64>) -> Result<NumericSolution> {
+        let (o, n) = (self.o, q.len());
+        self.clamp(&mut q);
+        let mut at = Iterate {
+            q,
+            e: DVector::zeros(6),
+            pos: 0.0,
+            rot: 0.0,
+            energy: 0.0,
         };
-        // A joint resting on a limit that the step pushes further out is frozen and the step
-        // re-solved without it, so the other joints take up its share instead of the clamped
-        // step leaving the pose error where it was.
-        if o.respect_limits {
-            let mut frozen = false;
-            for (i, l) in model.links().iter().enumerate() {
-                if (q[i] <= l.limits.0 && step[i] < 0.0) || (q[i] >= l.limits.1 && step[i] > 0.0) {
-                    jm.column_mut(i).fill(0.0);
-                    frozen = true;
+        self.evaluate(data, &mut at)?;
+        let mut trial = at.clone();
+        let mut boost = 1.0;
+        let mut it = 0;
+        let mut stalled = false;
+        // The last iterate that met the task, should a posture step leave it unmet at the end.
+        let mut last_met: Option<Iterate> = None;
+        while it < o.max_iterations {
+            if self.met(&at) {
+                let Some(posture) = &o.posture else { break };
+                it += 1;
+                let met = at.clone();
+                if !self.posture_step(data, posture, &mut at)? {
+                    break;
+                }
+                last_met = Some(met);
+                boost = 1.0;
+                continue;
+            }
+            it += 1;
+            let Some(step) = self.task_step(data, &at, boost)? else {
+                boost *= 10.0;
+                continue;
+            };
+            for i in 0..n {
+                trial.q[i] = at.q[i] + step[i];
+            }
+            self.clamp(&mut trial.q);
+            self.evaluate(data, &mut trial)?;
+            if trial.energy < at.energy {
+                std::mem::swap(&mut at, &mut trial);
+                boost = (boost * 0.5).max(1.0);
+            } else {
+                boost *= 10.0;
+                if boost > 1e12 {
+                    stalled = true;
+                    break;
                 }
             }
-            if frozen {
-                let Some(s) = solve(&jm) else {
-                    boost *= 10.0;
-                    continue;
-                };
-                step = s;
-            }
         }
-        for i in 0..n {
-            trial[i] = q[i] + step[i];
+        if let (false, Some(previous)) = (self.met(&at), last_met) {
+            at = previous;
         }
-        clamp(&mut trial);
-        let (p, r) = pose_error(model, data, &trial, target, &o.mask, &mut trial_e)?;
-        let trial_energy = 0.5 * trial_e.norm_squared();
-        if trial_energy < energy {
-            q.copy_from_slice(&trial);
-            e.copy_from(&trial_e);
-            (pos, rot, energy) = (p, r, trial_energy);
-            boost = (boost * 0.5).max(1.0);
-        } else {
-            boost *= 10.0;
-            if boost > 1e12 {
-                break;
-            }
+        Ok(self.solution(at, it, stalled))
+    }
+
+    /// The solution at the final iterate after `it` iterations.
+    fn solution(&self, at: Iterate, it: usize, stalled: bool) -> NumericSolution {
+        let status = match (self.met(&at), stalled) {
+            (true, _) => NumericIkStatus::Converged,
+            (false, true) => NumericIkStatus::Stalled,
+            (false, false) => NumericIkStatus::IterationLimit,
+        };
+        let reason = (status != NumericIkStatus::Converged).then(|| {
+            format!(
+                "did not converge in {it} iterations: position error {:.3e} m (tolerance {:.1e}), \
+                 rotation error {:.3e} rad (tolerance {:.1e})",
+                at.pos, self.o.position_tolerance, at.rot, self.o.rotation_tolerance
+            )
+        });
+        NumericSolution {
+            q: at.q,
+            status,
+            position_error: at.pos,
+            rotation_error: at.rot,
+            iterations: it,
+            starts: 1,
+            reason,
         }
     }
-    if let (false, Some(previous)) = (met(pos, rot), last_met) {
-        (q, pos, rot) = previous;
-    }
-    let success = met(pos, rot);
-    let reason = (!success).then(|| {
-        format!(
-            "did not converge in {it} iterations: position error {pos:.3e} m (tolerance {:.1e}), \
-             rotation error {rot:.3e} rad (tolerance {:.1e})",
-            o.position_tolerance, o.rotation_tolerance
-        )
-    });
-    Ok(NumericSolution {
-        q,
-        success,
-        position_error: pos,
-        rotation_error: rot,
-        iterations: it,
-        starts: 1,
-        reason,
-    })
 }
 
-/// Width of one row of [`solve_batch`]'s output for `n` joints: q, then success (0/1), the
-/// position and rotation errors, the iterations and the starts used.
-pub fn batch_width(n: usize) -> usize {
-    n + 5
+/// Results of a batch solve, one entry per target.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct NumericResults {
+    /// Joint values, n per target (row-major N × n).
+    pub q: Vec<f64>,
+    pub status: Vec<NumericIkStatus>,
+    /// Position (m) and rotation (rad) errors.
+    pub position_error: Vec<f64>,
+    pub rotation_error: Vec<f64>,
+    /// Iterations over all starts, and starts used.
+    pub iterations: Vec<usize>,
+    pub starts: Vec<usize>,
+    /// Why each failed target failed; `None` where it converged.
+    pub reason: Vec<Option<String>>,
+}
+
+impl NumericResults {
+    /// Whether each target converged.
+    pub fn success(&self) -> Vec<bool> {
+        self.status
+            .iter()
+            .map(|s| *s == NumericIkStatus::Converged)
+            .collect()
+    }
+
+    fn push(&mut self, s: NumericSolution) {
+        self.q.extend_from_slice(&s.q);
+        self.status.push(s.status);
+        self.position_error.push(s.position_error);
+        self.rotation_error.push(s.rotation_error);
+        self.iterations.push(s.iterations);
+        self.starts.push(s.starts);
+        self.reason.push(s.reason);
+    }
+}
+
+impl FromIterator<NumericSolution> for NumericResults {
+    fn from_iter<I: IntoIterator<Item = NumericSolution>>(solutions: I) -> Self {
+        let mut out = NumericResults::default();
+        for s in solutions {
+            out.push(s);
+        }
+        out
+    }
 }
 
 /// Solve N targets (`targets`: N row-major 4×4 transforms) from the seeds `q0` (one row of n
 /// used for every target, or N rows), in parallel; with `warm_start` in order instead, each
-/// target seeded by the previous solution (for poses along a path). Rows as [`batch_width`].
+/// target seeded by the previous solution (for poses along a path). An invalid target or seed
+/// is reported with its row.
 pub fn solve_batch(
     model: &ArmModel,
     targets: &[f64],
     q0: &[f64],
     options: &NumericOptions,
     warm_start: bool,
-    out: &mut [f64],
-) -> Result<()> {
+) -> Result<NumericResults> {
+    use rayon::prelude::*;
     let n = model.dof();
     let count = targets.len() / 16;
     if count * 16 != targets.len() {
@@ -509,44 +746,36 @@ pub fn solve_batch(
             &q0[i * n..(i + 1) * n]
         }
     };
-    let write = |s: &NumericSolution, row: &mut [f64]| {
-        row[..n].copy_from_slice(&s.q);
-        row[n..].copy_from_slice(&[
-            f64::from(u8::from(s.success)),
-            s.position_error,
-            s.rotation_error,
-            s.iterations as f64,
-            s.starts as f64,
-        ]);
-    };
     let target = |i: usize| Matrix4::from_row_slice(&targets[16 * i..16 * (i + 1)]);
+    let at_row = |row: usize| {
+        move |e| Error::Row {
+            row,
+            source: Box::new(e),
+        }
+    };
     if warm_start {
-        crate::error::check_len("out", out, count * batch_width(n))?;
         let mut data = ArmData::new(model);
         let mut previous = seed(0).to_vec();
-        for (i, row) in out.chunks_mut(batch_width(n)).enumerate() {
-            let s = solve(model, &mut data, &target(i), &previous, options).map_err(|e| {
-                Error::Row {
-                    row: i,
-                    source: Box::new(e),
-                }
-            })?;
-            write(&s, row);
-            if s.success {
+        let mut out = NumericResults::default();
+        for i in 0..count {
+            let s = solve(model, &mut data, &target(i), &previous, options).map_err(at_row(i))?;
+            if s.success() {
                 previous.copy_from_slice(&s.q);
             }
+            out.push(s);
         }
-        return Ok(());
+        return Ok(out);
     }
-    crate::batch::map_indexed(
-        count,
-        out,
-        batch_width(n),
-        || ArmData::new(model),
-        |data, i, row| {
-            let s = solve(model, data, &target(i), seed(i), options)?;
-            write(&s, row);
-            Ok(())
-        },
-    )
+    // Below the threshold rayon keeps the whole batch in one job on one thread.
+    (0..count)
+        .into_par_iter()
+        .with_min_len(crate::batch::PARALLEL_THRESHOLD)
+        .map_init(
+            || ArmData::new(model),
+            |data, i| solve(model, data, &target(i), seed(i), options).map_err(at_row(i)),
+        )
+        .collect::<Vec<_>>()
+        .into_iter()
+        // In row order, so the first failing row is reported whatever the scheduling.
+        .collect()
 }
