@@ -63,7 +63,7 @@ def test_batch_is_identical_to_single(puma, rng):
 def test_unreachable_poses_fail_with_a_reason_never_silently(puma):
     far = puma.inverse_kinematics(tf.trans(1.5, 0, 0), "lun")
     assert not far.success and np.all(np.isnan(far.q))
-    assert "reaches from" in far.reason and far.failure_code == 2
+    assert "reaches from" in far.reason and far.failure_code == 2 and far.status == "out_of_reach"
     inside = puma.inverse_kinematics(tf.trans(0.05, 0.0, 0.3), "run")
     assert not inside.success and "shoulder offset" in inside.reason and inside.failure_code == 1
     batch = puma.inverse_kinematics_all(
@@ -71,6 +71,8 @@ def test_unreachable_poses_fail_with_a_reason_never_silently(puma):
     )
     assert not batch.success[0].any() and batch.success[1].all()
     assert set(batch.failure_code[0]) == {2}
+    assert batch.status.shape == (2, 8) and set(batch.status[0]) == {"out_of_reach"}
+    assert set(batch.status[1]) == {"solved"} and inside.status == "inside_shoulder_offset"
     assert ricon.IKSolution.REASONS[2] == "out of reach"
 
 
@@ -89,8 +91,10 @@ def test_joint_limits_and_options(puma):
     for s in sols:
         if s.success:
             puma.check_limits(s.q)
+            assert s.status == "solved"
         else:
             assert "outside its limits" in s.reason and s.failure_code == 3
+            assert s.status == "joint_limit"
     fast = puma.inverse_kinematics(T, "ruf")
     assert fast.position_error is None and fast.rotation_error is None and fast.success
     plain = puma.inverse_kinematics_all(puma.forward_kinematics(np.tile(puma.qn, (3, 1))))

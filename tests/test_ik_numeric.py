@@ -44,7 +44,7 @@ def test_batches_warm_starts_and_masks():
     miss = PUMA.inverse_kinematics_numeric(far)
     assert not miss.success and "did not converge" in miss.reason
     assert miss.status == "iteration_limit"
-    assert cold.status == ["converged"] * 300
+    assert cold.status.shape == (300,) and (cold.status == "converged").all()
 
 
 def test_bad_input():

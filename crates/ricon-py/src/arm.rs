@@ -7,13 +7,13 @@ use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethod
 use pyo3::exceptions::PyAttributeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use ricon::arm::ik::{Config, IkOptions, IkSolution, Puma560Ik};
+use ricon::arm::ik::{Config, IkOptions, IkResults, IkSolution, IkStatus, Puma560Ik};
 use ricon::arm::{
     self, Actuator, ArmData, ArmModel, Frame, Geometry, Inertial, JointKind, Link, SrGains,
 };
 
 use crate::convert::{
-    batch_of, input, map_items, map_stacked, matrix4, output, small_vector, vec_array,
+    batch_of, input, map_items, map_stacked, matrix4, output, small_vector, status_names, vec_array,
 };
 use crate::errors::{raise, IntoPy};
 use crate::transforms::{get4, put4};
@@ -255,20 +255,6 @@ impl PyArmModel {
             .as_ref()
             .map_err(|e| crate::errors::to_py(e.clone()))
     }
-
-    fn ik_options(theta4_ref: f64, respect_limits: bool, residuals: bool) -> PyResult<IkOptions> {
-        if !theta4_ref.is_finite() {
-            return Err(raise(
-                "NonFiniteError",
-                format!("theta4_ref: is {theta4_ref}; expected a finite number"),
-            ));
-        }
-        Ok(IkOptions {
-            theta4_ref,
-            respect_limits,
-            residuals,
-        })
-    }
 }
 
 fn parse_frame(frame: &str) -> PyResult<Frame> {
@@ -289,48 +275,6 @@ fn copy_jacobian(j: &Matrix6xX<f64>, out: &mut [f64]) {
             out[r * n + c] = j[(r, c)];
         }
     }
-}
-
-fn solution<'py>(
-    py: Python<'py>,
-    s: &IkSolution,
-    residuals: bool,
-) -> PyResult<Bound<'py, PyIkSolution>> {
-    let residual = |e: f64| -> PyResult<Py<PyAny>> {
-        Ok(if residuals {
-            e.into_pyobject(py)?.into_any().unbind()
-        } else {
-            py.None()
-        })
-    };
-    Bound::new(
-        py,
-        PyIkSolution {
-            q: PyArray1::from_slice(py, &s.q).into_any().unbind(),
-            success: s.success.into_pyobject(py)?.to_owned().into_any().unbind(),
-            position_error: residual(s.position_error)?,
-            rotation_error: residual(s.rotation_error)?,
-            wrist_singular: s
-                .wrist_singular
-                .into_pyobject(py)?
-                .to_owned()
-                .into_any()
-                .unbind(),
-            config: s.config.label().into_pyobject(py)?.into_any().unbind(),
-            reason: s
-                .failure
-                .map(|f| f.to_string())
-                .into_pyobject(py)?
-                .into_any()
-                .unbind(),
-            failure_code: s
-                .failure
-                .map_or(0u8, |f| f.code())
-                .into_pyobject(py)?
-                .into_any()
-                .unbind(),
-        },
-    )
 }
 
 #[pymethods]
@@ -712,7 +656,11 @@ impl PyArmModel {
         residuals: bool,
     ) -> PyResult<Bound<'py, PyIkSolution>> {
         let config = Config::parse(config).py_err()?;
-        let options = Self::ik_options(theta4_ref, respect_limits, residuals)?;
+        let options = IkOptions {
+            theta4_ref,
+            respect_limits,
+            residuals,
+        };
         self.solve(py, t, Some(config), &options)?
             .cast_into::<PyIkSolution>()
             .map_err(Into::into)
@@ -730,12 +678,18 @@ impl PyArmModel {
         respect_limits: bool,
         residuals: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let options = Self::ik_options(theta4_ref, respect_limits, residuals)?;
+        let options = IkOptions {
+            theta4_ref,
+            respect_limits,
+            residuals,
+        };
         self.solve(py, t, None, &options)
     }
 }
 
 impl PyArmModel {
+    /// The closed-form solve of `t`: (4, 4) → one IKSolution (`config`) or a list of eight;
+    /// (N, 4, 4) → one IKSolution of arrays, solved in parallel without the GIL.
     fn solve<'py>(
         &self,
         py: Python<'py>,
@@ -745,59 +699,34 @@ impl PyArmModel {
     ) -> PyResult<Bound<'py, PyAny>> {
         let ik = self.closed_form()?;
         let ta = input(t, "T")?;
-        let Some(n) = batch_of("T", ta.shape(), &[4, 4])? else {
-            let pose = get4(ta.as_slice()?);
-            let mut data = self.data.lock().expect("workspace lock");
-            return match config {
-                Some(c) => {
-                    let s = ik
-                        .solve(&self.model, &mut data, &pose, c, options)
-                        .py_err()?;
-                    Ok(solution(py, &s, options.residuals)?.into_any())
-                }
-                None => {
-                    let all = ik
-                        .solve_all(&self.model, &mut data, &pose, options)
-                        .py_err()?;
-                    let list: PyResult<Vec<_>> = all
-                        .iter()
-                        .map(|s| solution(py, s, options.residuals))
-                        .collect();
-                    Ok(PyList::new(py, list?)?.into_any())
-                }
-            };
-        };
-        let poses = ta.as_slice()?;
-        let res = py
-            .detach(|| ik.solve_batch(&self.model, poses, config, options))
-            .py_err()?;
-        let dims: Vec<usize> = if res.branches == 1 {
-            vec![n]
-        } else {
-            vec![n, 8]
-        };
-        let qdims: Vec<usize> = dims.iter().copied().chain([6]).collect();
-        let labels: Py<PyAny> = match config {
-            Some(c) => c.label().into_pyobject(py)?.into_any().unbind(),
-            None => PyList::new(py, Config::ALL.iter().map(|c| c.label()))?
-                .into_any()
-                .unbind(),
-        };
-        let residual = |e: Option<Vec<f64>>| match e {
-            Some(e) => vec_array(py, e, &dims),
-            None => Ok(py.None()),
-        };
-        let sol = PyIkSolution {
-            q: vec_array(py, res.q, &qdims)?,
-            success: vec_array(py, res.success, &dims)?,
-            position_error: residual(res.position_error)?,
-            rotation_error: residual(res.rotation_error)?,
-            wrist_singular: vec_array(py, res.wrist_singular, &dims)?,
-            config: labels,
-            reason: py.None(),
-            failure_code: vec_array(py, res.failure, &dims)?,
-        };
-        Ok(Bound::new(py, sol)?.into_any())
+        if batch_of("T", ta.shape(), &[4, 4])?.is_some() {
+            let poses = ta.as_slice()?;
+            let res = py
+                .detach(|| ik.solve_batch(&self.model, poses, config, options))
+                .py_err()?;
+            return Ok(Bound::new(py, PyIkSolution::batch(py, res, config)?)?.into_any());
+        }
+        let pose = get4(ta.as_slice()?);
+        let mut data = self.data.lock().expect("workspace lock");
+        let residuals = options.residuals;
+        match config {
+            Some(c) => {
+                let s = ik
+                    .solve(&self.model, &mut data, &pose, c, options)
+                    .py_err()?;
+                Ok(Bound::new(py, PyIkSolution::branch(py, &s, residuals)?)?.into_any())
+            }
+            None => {
+                let all = ik
+                    .solve_all(&self.model, &mut data, &pose, options)
+                    .py_err()?;
+                let list: PyResult<Vec<_>> = all
+                    .iter()
+                    .map(|s| PyIkSolution::branch(py, s, residuals))
+                    .collect();
+                Ok(PyList::new(py, list?)?.into_any())
+            }
+        }
     }
 }
 
@@ -821,6 +750,65 @@ pub struct PyIkSolution {
     failure_code: Py<PyAny>,
 }
 
+impl PyIkSolution {
+    /// One branch; residuals are None unless they were asked for.
+    fn branch(py: Python<'_>, s: &IkSolution, residuals: bool) -> PyResult<Self> {
+        let object = |v: Bound<'_, PyAny>| v.unbind();
+        let residual = |e: f64| -> PyResult<Py<PyAny>> {
+            Ok(match residuals {
+                true => object(e.into_pyobject(py)?.into_any()),
+                false => py.None(),
+            })
+        };
+        Ok(PyIkSolution {
+            q: object(PyArray1::from_slice(py, &s.q).into_any()),
+            success: object(s.success().into_pyobject(py)?.to_owned().into_any()),
+            position_error: residual(s.position_error)?,
+            rotation_error: residual(s.rotation_error)?,
+            wrist_singular: object(s.wrist_singular.into_pyobject(py)?.to_owned().into_any()),
+            config: object(s.config.label().into_pyobject(py)?.into_any()),
+            reason: object(
+                s.failure
+                    .map(|f| f.to_string())
+                    .into_pyobject(py)?
+                    .into_any(),
+            ),
+            failure_code: object(s.status().code().into_pyobject(py)?.into_any()),
+        })
+    }
+
+    /// A batch: arrays (N, …) for one configuration, (N, 8, …) for all eight with `config` the
+    /// list of their labels.
+    fn batch(py: Python<'_>, res: IkResults, config: Option<Config>) -> PyResult<Self> {
+        let n = res.success.len() / res.branches;
+        let dims: Vec<usize> = match config {
+            Some(_) => vec![n],
+            None => vec![n, 8],
+        };
+        let qdims: Vec<usize> = dims.iter().copied().chain([6]).collect();
+        let labels: Py<PyAny> = match config {
+            Some(c) => c.label().into_pyobject(py)?.into_any().unbind(),
+            None => PyList::new(py, Config::ALL.iter().map(|c| c.label()))?
+                .into_any()
+                .unbind(),
+        };
+        let residual = |e: Option<Vec<f64>>| match e {
+            Some(e) => vec_array(py, e, &dims),
+            None => Ok(py.None()),
+        };
+        Ok(PyIkSolution {
+            q: vec_array(py, res.q, &qdims)?,
+            success: vec_array(py, res.success, &dims)?,
+            position_error: residual(res.position_error)?,
+            rotation_error: residual(res.rotation_error)?,
+            wrist_singular: vec_array(py, res.wrist_singular, &dims)?,
+            config: labels,
+            reason: py.None(),
+            failure_code: vec_array(py, res.failure, &dims)?,
+        })
+    }
+}
+
 #[pymethods]
 impl PyIkSolution {
     /// Meaning of each failure_code.
@@ -831,6 +819,17 @@ impl PyIkSolution {
         "out of reach",
         "joint limit",
     ];
+
+    /// "solved", "inside_shoulder_offset", "out_of_reach" or "joint_limit"; for a batch an
+    /// array of these, indexed by failure_code.
+    #[getter]
+    fn status(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        status_names(
+            py,
+            self.failure_code.bind(py),
+            &IkStatus::ALL.map(IkStatus::name),
+        )
+    }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         let show = |o: &Py<PyAny>| -> PyResult<String> { Ok(o.bind(py).repr()?.to_string()) };

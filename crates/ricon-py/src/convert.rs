@@ -433,3 +433,91 @@ pub fn count_array(py: Python<'_>, counts: &[usize]) -> PyResult<Py<PyAny>> {
     let v: Vec<i64> = counts.iter().map(|&c| c as i64).collect();
     vec_array(py, v, &[counts.len()])
 }
+
+/// The status name of each code in `codes`: a str for an int, an array of str for an array.
+pub fn status_names(
+    py: Python<'_>,
+    codes: &Bound<'_, PyAny>,
+    names: &[&'static str],
+) -> PyResult<Py<PyAny>> {
+    if let Ok(code) = codes.extract::<usize>() {
+        return Ok(names[code].into_pyobject(py)?.into_any().unbind());
+    }
+    let table = py
+        .import("numpy")?
+        .call_method1("array", (names.to_vec(),))?;
+    Ok(table.get_item(codes)?.unbind())
+}
+
+/// Per-joint values: one number for every joint, or (n,). (`control.rs` has a twin, `gains`.)
+pub fn per_joint(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>> {
+    match obj.extract::<f64>() {
+        Ok(g) => Ok(vec![g; n]),
+        Err(_) => small_vector(obj, name, n),
+    }
+}
+
+/// A two-dimensional array argument as a matrix.
+pub fn matrix_in(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<nalgebra::DMatrix<f64>> {
+    let a = input(obj, name)?;
+    match a.shape() {
+        [r, c] => Ok(nalgebra::DMatrix::from_row_slice(*r, *c, a.as_slice()?)),
+        other => Err(raise(
+            "ShapeError",
+            format!("{name}: expected a matrix, got shape {other:?}"),
+        )),
+    }
+}
+
+/// A matrix argument, a plain number being the 1 × 1 matrix.
+pub fn number_or_matrix(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<nalgebra::DMatrix<f64>> {
+    match obj.extract::<f64>() {
+        Ok(v) => Ok(nalgebra::DMatrix::from_element(1, 1, v)),
+        Err(_) => matrix_in(obj, name),
+    }
+}
+
+/// A matrix as a new (rows, cols) numpy array.
+pub fn matrix_out<'py>(
+    py: Python<'py>,
+    m: &nalgebra::DMatrix<f64>,
+) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+    let (r, c) = m.shape();
+    // nalgebra is column-major: its transpose's storage is the row-major order.
+    PyArray1::from_vec(py, m.transpose().as_slice().to_vec()).reshape([r, c])
+}
+
+/// A signal of `width` channels over N samples: (N,) for one channel, or (N, width).
+pub fn signal(obj: &Bound<'_, PyAny>, name: &str, width: usize) -> PyResult<Vec<f64>> {
+    let a = input(obj, name)?;
+    match a.shape() {
+        [_] if width == 1 => Ok(a.as_slice()?.to_vec()),
+        [_, w] if *w == width => Ok(a.as_slice()?.to_vec()),
+        other => Err(raise(
+            "ShapeError",
+            format!("{name}: expected (N,) or (N, {width}), got {other:?}"),
+        )),
+    }
+}
+
+/// A (rows, cols) array argument, row-major; `what` names the dimensions for the message.
+pub fn array2(
+    obj: &Bound<'_, PyAny>,
+    name: &str,
+    shape: [usize; 2],
+    what: &str,
+) -> PyResult<Vec<f64>> {
+    let a = input(obj, name)?;
+    if a.shape() != shape {
+        return Err(raise(
+            "ShapeError",
+            format!(
+                "{name}: expected shape ({}, {}) ({what}), got {}",
+                shape[0],
+                shape[1],
+                ShapeText(a.shape())
+            ),
+        ));
+    }
+    Ok(a.as_slice()?.to_vec())
+}

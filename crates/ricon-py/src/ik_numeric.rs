@@ -3,15 +3,17 @@
 use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
 use ricon::arm::ik::numeric::solve_batch;
-use ricon::arm::ik::{Damping, NumericOptions, NumericResults, Posture, PostureGoal};
+use ricon::arm::ik::{
+    Damping, NumericIkStatus, NumericOptions, NumericResults, Posture, PostureGoal,
+};
 
 use crate::arm::PyArmModel;
-use crate::convert::{batch_of, count_array, input, vec_array, vector};
+use crate::convert::{batch_of, count_array, input, status_names, vec_array, vector};
 use crate::errors::IntoPy;
 
 /// A numeric IK solution: q, success, status ("converged", "iteration_limit" or "stalled"),
 /// position_error (m), rotation_error (rad), iterations (over all starts), starts and reason ("" on
-/// success); arrays (status and reason lists) with a leading N for a batch.
+/// success); arrays (reason a list) with a leading N for a batch.
 #[pyclass(name = "NumericIKSolution", module = "ricon", frozen, get_all)]
 pub struct PyNumericSolution {
     q: Py<PyAny>,
@@ -39,7 +41,8 @@ impl PyNumericSolution {
         };
         let n = res.q.len() / count.max(1);
         let success = res.success();
-        let status: Vec<&str> = res.status.iter().map(|s| s.name()).collect();
+        let codes: Vec<u8> = res.status.iter().map(|s| s.code()).collect();
+        let names = NumericIkStatus::ALL.map(NumericIkStatus::name);
         let reason: Vec<String> = res
             .reason
             .into_iter()
@@ -48,7 +51,7 @@ impl PyNumericSolution {
         Ok(PyNumericSolution {
             q: vec_array(py, res.q, &dims(&[n]))?,
             success: field(vec_array(py, success, &[count])?)?,
-            status: field(status.into_pyobject(py)?.into_any().unbind())?,
+            status: status_names(py, field(vec_array(py, codes, &[count])?)?.bind(py), &names)?,
             position_error: field(vec_array(py, res.position_error, &[count])?)?,
             rotation_error: field(vec_array(py, res.rotation_error, &[count])?)?,
             iterations: field(count_array(py, &res.iterations)?)?,

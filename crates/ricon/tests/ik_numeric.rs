@@ -59,7 +59,7 @@ fn numeric_ik_agrees_with_the_closed_form_branch_nearest_its_seed() {
         };
         let nearest = branches
             .iter()
-            .filter(|b| b.success && !b.wrist_singular)
+            .filter(|b| b.success() && !b.wrist_singular)
             .min_by(|a, b| distance(&a.q).total_cmp(&distance(&b.q)))
             .unwrap();
         // Branches lie ≫ 0.1 rad apart; near the elbow singularity 1e-7 rad moves the pose by

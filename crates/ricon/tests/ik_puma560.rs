@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{Matrix4, Vector3};
 use rand::Rng;
-use ricon::arm::ik::{pose_error, Config, Failure, IkOptions, Puma560Ik};
+use ricon::arm::ik::{pose_error, Config, Failure, IkOptions, IkStatus, Puma560Ik};
 use ricon::arm::{
     forward_kinematics, models::puma560, ArmData, ArmModel, Geometry, JointKind, Link,
 };
@@ -46,7 +46,7 @@ fn check_model(model: &ArmModel, seed: u64) {
         let all = ik.solve_all(model, &mut data, &t, &checked).unwrap();
         let mut found = false;
         for (k, sol) in all.iter().enumerate() {
-            assert!(sol.success, "{:?}", sol.failure);
+            assert!(sol.success(), "{:?}", sol.failure);
             assert_eq!(sol.config, Config::ALL[k]);
             let tk = forward_kinematics(model, &mut data, &sol.q).unwrap();
             assert!(
@@ -131,7 +131,7 @@ fn wrist_singularity_keeps_theta4_and_reproduces_the_pose() {
     };
     let own = Config::of(ik.dimensions(), &q);
     for sol in ik.solve_all(&puma, &mut data, &t, &options).unwrap() {
-        assert!(sol.success);
+        assert!(sol.success());
         let tk = forward_kinematics(&puma, &mut data, &sol.q).unwrap();
         assert!((tk - t).amax() < 1e-12);
         // Only the branches sharing the arm and elbow of q have the wrist singular.
@@ -171,8 +171,9 @@ fn unreachable_poses_fail_with_reasons() {
         )
         .unwrap();
     for sol in far {
-        assert!(!sol.success);
+        assert!(!sol.success());
         assert!(matches!(sol.failure, Some(Failure::OutOfReach { .. })));
+        assert_eq!(sol.status(), IkStatus::OutOfReach);
         assert!(sol.failure.unwrap().to_string().contains("reaches from"));
     }
     // Inside the cylinder of radius d3 about joint 1 no shoulder angle works.
@@ -187,6 +188,9 @@ fn unreachable_poses_fail_with_reasons() {
     assert!(near
         .iter()
         .all(|s| matches!(s.failure, Some(Failure::InsideShoulderOffset { .. }))));
+    assert!(near
+        .iter()
+        .all(|s| s.status() == IkStatus::InsideShoulderOffset));
     // Bad transforms are errors, not failures.
     let mut bad = Matrix4::identity();
     bad[(0, 1)] = 0.5;
@@ -211,12 +215,14 @@ fn joint_limits_are_respected_when_asked() {
         ..Default::default()
     };
     let all = ik.solve_all(&puma, &mut data, &t, &options).unwrap();
-    assert!(all.iter().any(|s| s.success) && all.iter().any(|s| !s.success));
+    assert!(all.iter().any(|s| s.success()) && all.iter().any(|s| !s.success()));
     for sol in all {
-        if sol.success {
+        if sol.success() {
             puma.check_limits("q", &sol.q).unwrap();
+            assert_eq!(sol.status(), IkStatus::Solved);
         } else {
             assert!(matches!(sol.failure, Some(Failure::JointLimit { .. })));
+            assert_eq!(sol.status(), IkStatus::JointLimit);
         }
     }
     // qn is the right-arm, elbow-up, flipped branch (as in the Robotics Toolbox) and lies within
@@ -230,7 +236,7 @@ fn joint_limits_are_respected_when_asked() {
             &options,
         )
         .unwrap();
-    assert!(ruf.success, "{:?} {:?}", ruf.failure, ruf.q);
+    assert!(ruf.success(), "{:?} {:?}", ruf.failure, ruf.q);
     let qn = puma.configuration("qn").unwrap();
     assert!(
         (0..6).all(|i| angle_diff(ruf.q[i], qn[i]) < 1e-9),
@@ -291,8 +297,8 @@ fn parallel_batch_is_identical_to_serial() {
                 assert_eq!(pe[at].to_bits(), s.position_error.to_bits());
                 assert_eq!(re[at].to_bits(), s.rotation_error.to_bits());
                 assert_eq!(
-                    (res.success[at], res.wrist_singular[at]),
-                    (s.success, s.wrist_singular)
+                    (res.success[at], res.wrist_singular[at], res.failure[at]),
+                    (s.success(), s.wrist_singular, s.status().code())
                 );
             }
         }

@@ -277,6 +277,7 @@ impl Default for NumericOptions {
 
 /// How a numeric solve ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u8)]
 pub enum NumericIkStatus {
     /// Both tolerances are met.
     Converged,
@@ -288,15 +289,20 @@ pub enum NumericIkStatus {
 }
 
 impl NumericIkStatus {
-    /// Every status, in the order of [`NumericIkStatus::name`]'s codes.
+    /// Every status, indexed by its code.
     pub const ALL: [NumericIkStatus; 3] = [
         NumericIkStatus::Converged,
         NumericIkStatus::IterationLimit,
         NumericIkStatus::Stalled,
     ];
 
+    /// A stable numeric code: 0 converged, 1 iteration limit, 2 stalled.
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+
     /// The snake-case name: "converged", "iteration_limit" or "stalled".
-    pub fn name(&self) -> &'static str {
+    pub fn name(self) -> &'static str {
         match self {
             NumericIkStatus::Converged => "converged",
             NumericIkStatus::IterationLimit => "iteration_limit",

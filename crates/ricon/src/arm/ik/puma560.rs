@@ -40,7 +40,7 @@ use wide::f64x4;
 use crate::arm::data::ArmData;
 use crate::arm::kinematics::update_frames_from;
 use crate::arm::model::{ArmModel, Geometry, JointKind};
-use crate::error::{Error, Result};
+use crate::error::{check_finite, Error, Result};
 use crate::spatial::transform::ROTATION_TOLERANCE;
 use crate::spatial::{check_transform, pose_from_matrix, Pose};
 
@@ -153,12 +153,52 @@ pub enum Failure {
 }
 
 impl Failure {
+    /// The status this failure reports.
+    pub fn status(&self) -> IkStatus {
+        match self {
+            Failure::InsideShoulderOffset { .. } => IkStatus::InsideShoulderOffset,
+            Failure::OutOfReach { .. } => IkStatus::OutOfReach,
+            Failure::JointLimit { .. } => IkStatus::JointLimit,
+        }
+    }
+
     /// A stable numeric code for batch results: 1, 2, 3 (0 means success).
     pub fn code(&self) -> u8 {
+        self.status().code()
+    }
+}
+
+/// The outcome of one branch: solved, or the kind of its [`Failure`] (whose numbers say more).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum IkStatus {
+    Solved = 0,
+    InsideShoulderOffset = 1,
+    OutOfReach = 2,
+    JointLimit = 3,
+}
+
+impl IkStatus {
+    /// Every status, indexed by its code.
+    pub const ALL: [IkStatus; 4] = [
+        IkStatus::Solved,
+        IkStatus::InsideShoulderOffset,
+        IkStatus::OutOfReach,
+        IkStatus::JointLimit,
+    ];
+
+    /// The stable numeric code of batch results: 0 solved, 1, 2, 3 the failures.
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+
+    /// The snake-case name: "solved", "inside_shoulder_offset", "out_of_reach" or "joint_limit".
+    pub fn name(self) -> &'static str {
         match self {
-            Failure::InsideShoulderOffset { .. } => 1,
-            Failure::OutOfReach { .. } => 2,
-            Failure::JointLimit { .. } => 3,
+            IkStatus::Solved => "solved",
+            IkStatus::InsideShoulderOffset => "inside_shoulder_offset",
+            IkStatus::OutOfReach => "out_of_reach",
+            IkStatus::JointLimit => "joint_limit",
         }
     }
 }
@@ -188,7 +228,6 @@ pub struct IkSolution {
     /// Joint values (rad, offsets removed); NaN when the pose is out of reach for this branch.
     pub q: [f64; 6],
     pub config: Config,
-    pub success: bool,
     /// ‖p(q) − p‖ of the forward kinematics of `q` against the target (m); NaN when not asked
     /// for ([`IkOptions::residuals`]) or unreachable.
     pub position_error: f64,
@@ -196,7 +235,20 @@ pub struct IkSolution {
     pub rotation_error: f64,
     /// True when sin θ₅ < 1e-12 and θ₄ was taken from the reference.
     pub wrist_singular: bool,
+    /// Why the branch failed; `None` when it is solved.
     pub failure: Option<Failure>,
+}
+
+impl IkSolution {
+    /// Whether the branch is solved (within the limits, when they are respected).
+    pub fn success(&self) -> bool {
+        self.failure.is_none()
+    }
+
+    /// Solved, or the kind of failure.
+    pub fn status(&self) -> IkStatus {
+        self.failure.map_or(IkStatus::Solved, |f| f.status())
+    }
 }
 
 /// The dimensions the closed form needs, read off a PUMA-type model.
@@ -212,11 +264,168 @@ pub struct Dimensions {
     /// Forearm length √(a₃² + d₄²) and its angle β = atan2(d₄, a₃) in the arm plane.
     l3: f64,
     beta: f64,
+    /// e^{iβ}.
+    e_beta: Complex<f64>,
     offsets: [f64; 6],
     limits: [(f64, f64); 6],
     /// Inverses of the base and tool transforms, `None` when they are the identity.
     base_inv: Option<Pose>,
     tool_inv: Option<Pose>,
+}
+
+/// Step 1 of the closed form: the wrist centre p and the wrist rotation R₀⁶ in frame 0 (base,
+/// tool, pedestal d₁ and flange d₆ removed), with p's distance from the joint-1 axis and its
+/// azimuth φ (as an angle and as e^{iφ}).
+struct WristCentre {
+    p: Vector3<f64>,
+    r06: Matrix3<f64>,
+    radius: f64,
+    phi: f64,
+    e_phi: Complex<f64>,
+}
+
+/// Step 2: θ₁ of one arm (as an angle, and its cosine and sine from e^{iθ₁}) and the wrist
+/// centre in its arm plane: r along the reach, h along z₀.
+#[derive(Clone, Copy)]
+struct Shoulder {
+    theta1: f64,
+    c1: f64,
+    s1: f64,
+    r: f64,
+    h: f64,
+}
+
+/// Step 3, shared by both elbows of an arm: the elbow angle γ of the triangle upper arm –
+/// forearm – shoulder-to-wrist (cos γ, |γ|, |sin γ|) and the direction e^{i∠(r, h)} of the
+/// wrist centre in the arm plane.
+struct Reach {
+    cos_gamma: f64,
+    gamma_mag: f64,
+    sin_gamma_mag: f64,
+    e_shoulder: Complex<f64>,
+}
+
+/// Step 3 for one elbow: θ₃, e^{iθ₂} and R₀³.
+struct Elbow {
+    theta3: f64,
+    e2: Complex<f64>,
+    r03: Matrix3<f64>,
+}
+
+impl Dimensions {
+    /// Step 1: the wrist centre of the world pose `target`.
+    #[inline]
+    fn wrist_centre(&self, target: &Pose) -> WristCentre {
+        let mut w = *target;
+        if let Some(b) = &self.base_inv {
+            w = b * w;
+        }
+        if let Some(t) = &self.tool_inv {
+            w *= t;
+        }
+        w.translation.vector -= w.rotation * Vector3::new(0.0, 0.0, self.d6);
+        w.translation.vector.z -= self.d1;
+        let p = w.translation.vector;
+        WristCentre {
+            p,
+            r06: *w.rotation.matrix(),
+            radius: (p.x * p.x + p.y * p.y).sqrt(),
+            phi: atan2(p.y, p.x),
+            e_phi: unit(p.x, p.y),
+        }
+    }
+
+    /// Step 2: θ₁ of the right or left arm from pₓ sinθ₁ − p_y cosθ₁ = d₃: θ₁ = φ + s (right)
+    /// or φ + π − s (left), s = asin(d₃/radius); fails inside the shoulder offset.
+    #[inline]
+    fn shoulder(&self, w: &WristCentre, right: bool) -> std::result::Result<Shoulder, Failure> {
+        let ratio = self.d3 / w.radius;
+        let (theta1, e1) = if w.radius < 1e-12 && self.d3.abs() < 1e-12 {
+            // Wrist on the joint-1 axis: θ₁ is free; keep it at zero.
+            if right {
+                (0.0, Complex::new(1.0, 0.0))
+            } else {
+                (PI, Complex::new(-1.0, 0.0))
+            }
+        } else if ratio.abs() > 1.0 + REACH_SLACK {
+            return Err(Failure::InsideShoulderOffset {
+                radius: w.radius,
+                offset: self.d3.abs(),
+            });
+        } else {
+            let ratio = ratio.clamp(-1.0, 1.0);
+            let (s, e_s) = (
+                asin(ratio),
+                Complex::new((1.0 - ratio * ratio).sqrt(), ratio),
+            );
+            if right {
+                (w.phi + s, w.e_phi * e_s)
+            } else {
+                (w.phi + PI - s, -w.e_phi * e_s.conj())
+            }
+        };
+        let (c1, s1) = (e1.re, e1.im);
+        Ok(Shoulder {
+            theta1,
+            c1,
+            s1,
+            r: c1 * w.p.x + s1 * w.p.y,
+            h: w.p.z,
+        })
+    }
+
+    /// Step 3 (both elbows): the elbow triangle by the cosine rule; fails when the wrist centre
+    /// is out of reach of the upper arm and forearm.
+    #[inline]
+    fn reach(&self, s: &Shoulder) -> std::result::Result<Reach, Failure> {
+        let reach2 = s.r * s.r + s.h * s.h;
+        let cos_gamma =
+            (reach2 - self.a2 * self.a2 - self.l3 * self.l3) / (2.0 * self.a2 * self.l3);
+        if cos_gamma.abs() > 1.0 + REACH_SLACK {
+            return Err(Failure::OutOfReach {
+                distance: reach2.sqrt(),
+                min: (self.a2 - self.l3).abs(),
+                max: self.a2 + self.l3,
+            });
+        }
+        let cos_gamma = cos_gamma.clamp(-1.0, 1.0);
+        Ok(Reach {
+            cos_gamma,
+            gamma_mag: acos(cos_gamma),
+            sin_gamma_mag: (1.0 - cos_gamma * cos_gamma).sqrt(),
+            e_shoulder: unit(s.r, s.h),
+        })
+    }
+
+    /// Step 3 (one elbow): θ₃, θ₂ and R₀³ of the elbow `up` or down of the right or left arm.
+    #[inline]
+    fn elbow(&self, s: &Shoulder, reach: &Reach, right: bool, up: bool) -> Elbow {
+        // Elbow up: sin(θ₃ + β) < 0 for a right arm, > 0 for a left arm.
+        let sign = if up == right { -1.0 } else { 1.0 };
+        let e_gamma = Complex::new(reach.cos_gamma, sign * reach.sin_gamma_mag);
+        // θ₂ = ∠(r, h) − ∠(a₂ + l₃e^{iγ}): the wrist direction less the forearm's lead.
+        let e2 =
+            reach.e_shoulder * unit(self.a2 + self.l3 * e_gamma.re, self.l3 * e_gamma.im).conj();
+        let e23 = e2 * e_gamma * self.e_beta.conj();
+        let (c23, s23) = (e23.re, e23.im);
+        let (c1, s1) = (s.c1, s.s1);
+        Elbow {
+            theta3: sign * reach.gamma_mag - self.beta,
+            e2,
+            // R₀³ = Rz(θ₁)·Rx(90°)·Rz(θ₂ + θ₃)·Rx(−90°), written out.
+            r03: Matrix3::new(
+                c1 * c23,
+                -s1,
+                -c1 * s23,
+                s1 * c23,
+                c1,
+                -s1 * s23,
+                s23,
+                0.0,
+                c23,
+            ),
+        }
+    }
 }
 
 /// Options of a solve.
@@ -230,6 +439,13 @@ pub struct IkOptions {
     /// check costs more than the solve (the closed form is exact to round-off, which the tests
     /// prove), so it is for callers who want the proof per pose.
     pub residuals: bool,
+}
+
+impl IkOptions {
+    /// Check that `theta4_ref` is finite.
+    pub fn check(&self) -> Result<()> {
+        check_finite("theta4_ref", &[self.theta4_ref])
+    }
 }
 
 impl Default for IkOptions {
@@ -282,6 +498,7 @@ fn near(x: f64, y: f64) -> bool {
     (x - y).abs() < 1e-12
 }
 
+/// The blank a branch's result is written over (every branch asked for is emitted).
 const UNSOLVED: IkSolution = IkSolution {
     q: [f64::NAN; 6],
     config: Config {
@@ -289,7 +506,6 @@ const UNSOLVED: IkSolution = IkSolution {
         up: false,
         flip: false,
     },
-    success: false,
     position_error: f64::NAN,
     rotation_error: f64::NAN,
     wrist_singular: false,
@@ -365,6 +581,7 @@ impl Puma560Ik {
                 d6: d[5],
                 l3: a[2].hypot(d[3]),
                 beta: d[3].atan2(a[2]),
+                e_beta: Complex::new(a[2] / a[2].hypot(d[3]), d[3] / a[2].hypot(d[3])),
                 offsets,
                 limits,
                 base_inv: non_identity(model.base_pose().inverse()),
@@ -387,6 +604,7 @@ impl Puma560Ik {
         t: &Matrix4<f64>,
         options: &IkOptions,
     ) -> Result<[IkSolution; 8]> {
+        options.check()?;
         let mut out = [UNSOLVED; 8];
         let target = self.solve_branches(t, None, options, |s| out[s.config.index()] = *s)?;
         if options.residuals {
@@ -404,6 +622,7 @@ impl Puma560Ik {
         config: Config,
         options: &IkOptions,
     ) -> Result<IkSolution> {
+        options.check()?;
         let mut out = UNSOLVED;
         let target = self.solve_branches(t, Some(config), options, |s| out = *s)?;
         if options.residuals {
@@ -412,9 +631,11 @@ impl Puma560Ik {
         Ok(out)
     }
 
-    /// The task graph θ₁ → (θ₂, θ₃) → (θ₄, θ₅, θ₆) over every branch, or only `only`'s. Angles are
-    /// carried as unit complex numbers e^{iθ} so each is composed by products, and only the
-    /// angles returned go through atan2: θ₂, θ₄, θ₅ and θ₆ of the four arm-and-elbow solutions
+    /// The task graph θ₁ → (θ₂, θ₃) → (θ₄, θ₅, θ₆) over every branch, or only `only`'s, as
+    /// named steps: [`Dimensions::wrist_centre`] → [`Dimensions::shoulder`] →
+    /// [`Dimensions::reach`] and [`Dimensions::elbow`] → [`wrist_arguments`]. Angles are carried
+    /// as unit complex numbers e^{iθ} so each is composed by products, and only the angles
+    /// returned go through atan2: θ₂, θ₄, θ₅ and θ₆ of the four arm-and-elbow solutions
     /// together, four lanes at a time, once their arguments are known. Every branch asked for is
     /// passed to `emit` once, solved or failed, in no particular order, without residuals.
     /// Returns the target pose.
@@ -428,26 +649,10 @@ impl Puma560Ik {
         check_transform("T", t, ROTATION_TOLERANCE)?;
         let target = pose_from_matrix(t);
         let dims = &self.dims;
-        // Pose of the wrist frame 6 in frame 0, with pedestal and flange offsets removed.
-        let mut w = target;
-        if let Some(b) = &dims.base_inv {
-            w = b * w;
-        }
-        if let Some(t) = &dims.tool_inv {
-            w *= t;
-        }
-        w.translation.vector -= w.rotation * Vector3::new(0.0, 0.0, dims.d6);
-        w.translation.vector.z -= dims.d1;
-        let p = w.translation.vector;
-        let r06 = w.rotation.matrix();
-
+        let wrist = dims.wrist_centre(&target);
         let wanted = |right: bool, up: Option<bool>| {
             only.is_none_or(|c| c.right == right && up.is_none_or(|u| c.up == u))
         };
-        let radius = (p.x * p.x + p.y * p.y).sqrt();
-        let e_phi = unit(p.x, p.y);
-        let phi = atan2(p.y, p.x);
-        let e_beta = Complex::new(dims.a3 / dims.l3, dims.d4 / dims.l3);
         let theta4_ref = options.theta4_ref + dims.offsets[3];
         // Per arm-and-elbow solution (index 2·right + down): θ₁, θ₃, whether the wrist is
         // singular, and the atan2 arguments (y, x) of θ₂, θ₄, θ₅, θ₆; unsolved ones keep (0, 1).
@@ -458,92 +663,29 @@ impl Puma560Ik {
                 continue;
             }
             let arm = |c: &Config| c.right == right && only.is_none_or(|o| o == *c);
-            // θ₁ from pₓ sinθ₁ − p_y cosθ₁ = d₃: θ₁ = φ + s (right) or φ + π − s (left).
-            let ratio = dims.d3 / radius;
-            let (theta1, e1) = if radius < 1e-12 && dims.d3.abs() < 1e-12 {
-                // Wrist on the joint-1 axis: θ₁ is free; keep it at zero.
-                if right {
-                    (0.0, Complex::new(1.0, 0.0))
-                } else {
-                    (PI, Complex::new(-1.0, 0.0))
-                }
-            } else if ratio.abs() > 1.0 + REACH_SLACK {
-                fail(
-                    &mut emit,
-                    arm,
-                    Failure::InsideShoulderOffset {
-                        radius,
-                        offset: dims.d3.abs(),
-                    },
-                );
-                continue;
-            } else {
-                let ratio = ratio.clamp(-1.0, 1.0);
-                let (s, e_s) = (
-                    asin(ratio),
-                    Complex::new((1.0 - ratio * ratio).sqrt(), ratio),
-                );
-                if right {
-                    (phi + s, e_phi * e_s)
-                } else {
-                    (phi + PI - s, -e_phi * e_s.conj())
+            let reached = dims
+                .shoulder(&wrist, right)
+                .and_then(|s| Ok((s, dims.reach(&s)?)));
+            let (shoulder, reach) = match reached {
+                Ok(solved) => solved,
+                Err(failure) => {
+                    fail(&mut emit, arm, failure);
+                    continue;
                 }
             };
-            let (c1, s1) = (e1.re, e1.im);
-            let r = c1 * p.x + s1 * p.y;
-            let h = p.z;
-            let reach2 = r * r + h * h;
-            let cos_gamma =
-                (reach2 - dims.a2 * dims.a2 - dims.l3 * dims.l3) / (2.0 * dims.a2 * dims.l3);
-            if cos_gamma.abs() > 1.0 + REACH_SLACK {
-                let (min, max) = ((dims.a2 - dims.l3).abs(), dims.a2 + dims.l3);
-                fail(
-                    &mut emit,
-                    arm,
-                    Failure::OutOfReach {
-                        distance: reach2.sqrt(),
-                        min,
-                        max,
-                    },
-                );
-                continue;
-            }
-            let cos_gamma = cos_gamma.clamp(-1.0, 1.0);
-            let (gamma_mag, sin_gamma_mag) =
-                (acos(cos_gamma), (1.0 - cos_gamma * cos_gamma).sqrt());
-            let e_shoulder = unit(r, h);
             for up in [true, false] {
                 if !wanted(right, Some(up)) {
                     continue;
                 }
-                // Elbow up: sin(θ₃ + β) < 0 for a right arm, > 0 for a left arm.
-                let sign = if up == right { -1.0 } else { 1.0 };
-                let e_gamma = Complex::new(cos_gamma, sign * sin_gamma_mag);
-                let theta3 = sign * gamma_mag - dims.beta;
-                // θ₂ = ∠(r, h) − ∠(a₂ + l₃e^{iγ}): the wrist direction less the forearm's lead.
-                let e2 =
-                    e_shoulder * unit(dims.a2 + dims.l3 * e_gamma.re, dims.l3 * e_gamma.im).conj();
-                let e23 = e2 * e_gamma * e_beta.conj();
-                let (c23, s23) = (e23.re, e23.im);
-                // R₀³ = Rz(θ₁)·Rx(90°)·Rz(θ₂ + θ₃)·Rx(−90°), written out.
-                let r03 = Matrix3::new(
-                    c1 * c23,
-                    -s1,
-                    -c1 * s23,
-                    s1 * c23,
-                    c1,
-                    -s1 * s23,
-                    s23,
-                    0.0,
-                    c23,
-                );
-                let m = r03.transpose() * r06;
+                let elbow = dims.elbow(&shoulder, &reach, right, up);
+                let m = elbow.r03.transpose() * wrist.r06;
                 let j = 2 * usize::from(right) + usize::from(!up);
-                let (wrist, singular) = wrist_arguments(&m, theta4_ref);
-                for (k, (yk, xk)) in [(e2.im, e2.re)].into_iter().chain(wrist).enumerate() {
+                let (angles, singular) = wrist_arguments(&m, theta4_ref);
+                let e2 = elbow.e2;
+                for (k, (yk, xk)) in [(e2.im, e2.re)].into_iter().chain(angles).enumerate() {
                     (y[k][j], x[k][j]) = (yk, xk);
                 }
-                solved[j] = Some((right, up, theta1, theta3, singular));
+                solved[j] = Some((right, up, shoulder.theta1, elbow.theta3, singular));
             }
         }
         let [theta2, theta4, theta5, theta6] =
@@ -599,7 +741,6 @@ impl Puma560Ik {
         IkSolution {
             q,
             config,
-            success: failure.is_none(),
             wrist_singular,
             failure,
             ..UNSOLVED
@@ -619,7 +760,7 @@ pub struct IkResults {
     pub position_error: Option<Vec<f64>>,
     pub rotation_error: Option<Vec<f64>>,
     pub wrist_singular: Vec<bool>,
-    /// [`Failure::code`], 0 on success.
+    /// [`IkStatus::code`] of each entry.
     pub failure: Vec<u8>,
 }
 
@@ -653,6 +794,7 @@ impl Puma560Ik {
                 got: format!("{} values", poses.len()),
             });
         }
+        options.check()?;
         let k = if config.is_some() { 1 } else { 8 };
         let mut out = IkResults {
             branches: k,
@@ -670,7 +812,7 @@ impl Puma560Ik {
             self.solve_branches(&t, config, options, |s| {
                 let j = slot(&s.config);
                 q[6 * j..6 * j + 6].copy_from_slice(&s.q);
-                ok[j] = s.success;
+                ok[j] = s.success();
                 ws[j] = s.wrist_singular;
                 fc[j] = s.failure.map_or(0, |f| f.code());
             })
