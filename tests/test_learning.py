@@ -69,6 +69,8 @@ def test_pid_type_ilc_learns_the_puma_task_within_the_budget():
     ilc = L.ILC(KP, KD, inertia=PUMA, inertia_scale=0.5)
     rho, norm, _ = ilc.contraction(plant, TRAJ)
     assert rho == pytest.approx(0.5) and norm == pytest.approx(0.5)
+    assert ilc.convergence(plant, TRAJ) == "monotonic"
+    assert L.ILC(KP, KD).convergence(plant, TRAJ) is None
     h = ilc.run(plant, TRAJ, trials=10)
     worst = h.max_error.max(axis=1)
     assert h.max_error.shape == (10, 6) and h.input.shape == (2001, 6)

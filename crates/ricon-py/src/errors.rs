@@ -51,3 +51,13 @@ impl<T> IntoPy<T> for ricon::Result<T> {
         self.map_err(to_py)
     }
 }
+
+/// Issue a `ricon.exceptions` warning of class `name` with `message`.
+pub fn warn(py: Python<'_>, name: &str, message: &str) -> PyResult<()> {
+    let class = py
+        .import("ricon.exceptions")?
+        .getattr(name)?
+        .cast_into::<PyType>()?;
+    let text = std::ffi::CString::new(message).expect("no NUL in the message");
+    PyErr::warn(py, &class, &text, 1)
+}

@@ -56,12 +56,8 @@ impl PySinCosTable {
         x: &Bound<'py, PyAny>,
         f: fn(&SinCosTable, f64) -> f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x = vector(x, "x")?;
-        ricon::error::check_finite("x", &x).py_err()?;
-        Ok(PyArray1::from_vec(
-            py,
-            x.iter().map(|v| f(&self.inner, *v)).collect(),
-        ))
+        let y = self.inner.map(&vector(x, "x")?, f).py_err()?;
+        Ok(PyArray1::from_vec(py, y))
     }
 }
 

@@ -2,19 +2,20 @@
 
 use std::sync::Mutex;
 
-use nalgebra::DMatrix;
-use numpy::{PyArray2, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyType;
 use ricon::learning::{
-    lifted, trial::Reference, ArmPlant, Cmac, CmacController, Convergence, History, Ilc, IlcLaw,
+    lifted, trial::Reference, ArmPlant, Cmac, CmacController, Contraction, History, Ilc, IlcLaw,
     InertiaGain, LiftedIlc, LinearPlant, OutOfRange, QFilter, Reset,
 };
 use ricon::sim::{Integrator, SimOptions};
 
 use crate::arm::PyArmModel;
-use crate::convert::{input, rows, vec_array};
-use crate::errors::{raise, IntoPy};
+use crate::convert::{
+    array2, matrix_in, matrix_out, number_or_matrix, per_joint, rows, signal, vec_array, vector,
+};
+use crate::errors::{raise, warn, IntoPy};
 use crate::sim::{reference_rows, with_controller, PySimResult};
 
 /// How each trial starts relative to the reference's initial state: `Reset.exact()`,
@@ -36,7 +37,7 @@ impl PyReset {
     fn noise(std: &Bound<'_, PyAny>, seed: u64) -> PyResult<Self> {
         let std = match std.extract::<f64>() {
             Ok(s) => vec![s],
-            Err(_) => crate::convert::vector(std, "std")?,
+            Err(_) => vector(std, "std")?,
         };
         // The values are checked here, their count against the plant's state when run.
         let count = std.len();
@@ -48,7 +49,7 @@ impl PyReset {
     #[staticmethod]
     fn shift(offset: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(PyReset(Reset::Shift {
-            offset: crate::convert::vector(offset, "offset")?,
+            offset: vector(offset, "offset")?,
         }))
     }
 
@@ -59,6 +60,11 @@ impl PyReset {
             Reset::Shift { offset } => format!("Reset.shift({offset:?})"),
         }
     }
+}
+
+/// Per-joint gains, zero when not given.
+fn zero_or_per_joint(obj: Option<&Bound<'_, PyAny>>, name: &str, n: usize) -> PyResult<Vec<f64>> {
+    obj.map_or(Ok(vec![0.0; n]), |o| per_joint(o, name, n))
 }
 
 fn reset_of(reset: Option<&PyReset>) -> Reset {
@@ -103,9 +109,8 @@ impl PyArmPlant {
             actuators,
             samples_per_step: 1,
         };
-        check_dt(dt)?;
-        let kp = gains(kp, "kp", n)?;
-        let kd = gains(kd, "kd", n)?;
+        let kp = zero_or_per_joint(kp, "kp", n)?;
+        let kd = zero_or_per_joint(kd, "kd", n)?;
         Ok(PyArmPlant {
             inner: ArmPlant::new(robot.model.clone(), &kp, &kd, options).py_err()?,
         })
@@ -174,47 +179,6 @@ impl PyArmPlant {
     }
 }
 
-fn check_dt(dt: f64) -> PyResult<()> {
-    if dt.is_finite() && dt > 0.0 {
-        Ok(())
-    } else {
-        Err(raise(
-            "ArgumentError",
-            format!("dt: expected a finite time step > 0 s, got {dt}"),
-        ))
-    }
-}
-
-/// Per-joint gains: None (zero), one number for every joint, or (n,).
-fn gains(obj: Option<&Bound<'_, PyAny>>, name: &str, n: usize) -> PyResult<Vec<f64>> {
-    match obj {
-        None => Ok(vec![0.0; n]),
-        Some(o) => match o.extract::<f64>() {
-            Ok(g) => Ok(vec![g; n]),
-            Err(_) => crate::convert::small_vector(o, name, n),
-        },
-    }
-}
-
-fn matrix_out<'py>(py: Python<'py>, m: &DMatrix<f64>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let (r, c) = m.shape();
-    let rowwise: Vec<f64> = (0..r)
-        .flat_map(|i| m.row(i).iter().copied().collect::<Vec<_>>())
-        .collect();
-    numpy::PyArray1::from_vec(py, rowwise).reshape([r, c])
-}
-
-fn matrix_in(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<DMatrix<f64>> {
-    let a = input(obj, name)?;
-    match a.shape() {
-        [r, c] => Ok(DMatrix::from_row_slice(*r, *c, a.as_slice()?)),
-        other => Err(raise(
-            "ShapeError",
-            format!("{name}: expected a matrix, got shape {other:?}"),
-        )),
-    }
-}
-
 /// x(t+1) = A·x(t) + B·u(t), y(t) = C·x(t), from x(0) = `x0` (zero when None).
 #[pyclass(name = "LinearPlant", module = "ricon.learning", frozen)]
 pub struct PyLinearPlant {
@@ -231,51 +195,20 @@ impl PyLinearPlant {
         c: &Bound<'_, PyAny>,
         x0: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        let as_matrix = |o: &Bound<'_, PyAny>, name: &str| -> PyResult<DMatrix<f64>> {
-            match o.extract::<f64>() {
-                Ok(v) => Ok(DMatrix::from_element(1, 1, v)),
-                Err(_) => matrix_in(o, name),
-            }
-        };
-        let (a, b, c) = (as_matrix(a, "A")?, as_matrix(b, "B")?, as_matrix(c, "C")?);
-        let nx = a.nrows();
-        if a.ncols() != nx || b.nrows() != nx || c.ncols() != nx {
-            return Err(raise(
-                "ShapeError",
-                format!(
-                    "A, B, C: expected (nx, nx), (nx, nu), (ny, nx), got {:?}, {:?}, {:?}",
-                    a.shape(),
-                    b.shape(),
-                    c.shape()
-                ),
-            ));
-        }
-        let x0 = match x0 {
-            None => vec![0.0; nx],
-            Some(x) => crate::convert::vector(x, "x0")?,
-        };
-        let row = |m: &DMatrix<f64>| m.transpose().as_slice().to_vec();
-        let dims = (nx, b.ncols(), c.nrows());
+        let (a, b, c) = (
+            number_or_matrix(a, "A")?,
+            number_or_matrix(b, "B")?,
+            number_or_matrix(c, "C")?,
+        );
+        let x0 = x0.map(|x| vector(x, "x0")).transpose()?;
         Ok(PyLinearPlant {
-            inner: LinearPlant::new(&row(&a), &row(&b), &row(&c), &x0, dims).py_err()?,
+            inner: LinearPlant::from_matrices(&a, &b, &c, x0.as_deref()).py_err()?,
         })
     }
 
     /// The lifted matrix G (N·ny, N·nu) of a trial of N samples from the Markov parameters.
     fn lifted<'py>(&self, py: Python<'py>, samples: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        if samples == 0 {
-            return Err(raise(
-                "ArgumentError",
-                "samples: expected at least 1".into(),
-            ));
-        }
-        let rows = samples.saturating_mul(self.inner.outputs());
-        ricon::learning::trial::check_lifted_size(
-            rows,
-            samples.saturating_mul(self.inner.inputs()),
-        )
-        .py_err()?;
-        matrix_out(py, &self.inner.lifted(samples))
+        matrix_out(py, &self.inner.lifted(samples).py_err()?)
     }
 
     /// The outputs y(1..N) (N, ny) of one trial under u(0..N−1) (N, nu) from x0 (the plant's
@@ -287,10 +220,10 @@ impl PyLinearPlant {
         u: &Bound<'_, PyAny>,
         x0: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let u = self.signal(u, self.inner.inputs(), "u")?;
+        let u = signal(u, "u", self.inner.inputs())?;
         let x0 = match x0 {
             None => self.inner.x0.as_slice().to_vec(),
-            Some(x) => crate::convert::vector(x, "x0")?,
+            Some(x) => vector(x, "x0")?,
         };
         let ny = self.inner.outputs();
         let mut y = vec![0.0; u.len() / self.inner.inputs() * ny];
@@ -319,21 +252,6 @@ impl PyLinearPlant {
             self.inner.inputs(),
             self.inner.outputs()
         )
-    }
-}
-
-impl PyLinearPlant {
-    /// A signal of `width` channels: (N,) for one channel, or (N, width).
-    fn signal(&self, obj: &Bound<'_, PyAny>, width: usize, name: &str) -> PyResult<Vec<f64>> {
-        let a = input(obj, name)?;
-        match a.shape() {
-            [_] if width == 1 => Ok(a.as_slice()?.to_vec()),
-            [_, w] if *w == width => Ok(a.as_slice()?.to_vec()),
-            other => Err(raise(
-                "ShapeError",
-                format!("{name}: expected (N,) or (N, {width}), got {other:?}"),
-            )),
-        }
     }
 }
 
@@ -438,16 +356,9 @@ impl PyIlc {
         let ilc = self.build(py, plant)?;
         let r = plant.reference(reference)?;
         let n = plant.inner.dof();
-        if let Some(c) = ilc.contraction(&plant.inner, &r).py_err()? {
-            if c.spectral_radius >= 1.0 {
-                warn(
-                    py,
-                    &format!(
-                        "the learning gain breaks the convergence condition: ρ(I − Ψ·M⁻¹) = {:.4} ≥ 1 at sample {}",
-                        c.spectral_radius, c.sample
-                    ),
-                )?;
-            }
+        let contraction = ilc.contraction(&plant.inner, &r).py_err()?;
+        if let Some(message) = contraction.and_then(|c| c.warning()) {
+            warn(py, "LearningWarning", &message)?;
         }
         let u0 = match u0 {
             None => None,
@@ -468,10 +379,20 @@ impl PyIlc {
         plant: &PyArmPlant,
         reference: &Bound<'_, PyAny>,
     ) -> PyResult<Option<(f64, f64, usize)>> {
-        let ilc = self.build(py, plant)?;
-        let r = plant.reference(reference)?;
-        let c = ilc.contraction(&plant.inner, &r).py_err()?;
+        let c = self.worst(py, plant, reference)?;
         Ok(c.map(|c| (c.spectral_radius, c.norm, c.sample)))
+    }
+
+    /// What the contraction guarantees along `reference`: "monotonic" (‖·‖₂ < 1), "asymptotic"
+    /// (ρ < 1, possibly after transient growth) or "divergent"; None without an acceleration term.
+    fn convergence(
+        &self,
+        py: Python<'_>,
+        plant: &PyArmPlant,
+        reference: &Bound<'_, PyAny>,
+    ) -> PyResult<Option<&'static str>> {
+        let c = self.worst(py, plant, reference)?;
+        Ok(c.map(|c| c.convergence().name()))
     }
 
     fn __repr__(&self) -> String {
@@ -485,10 +406,23 @@ impl PyIlc {
 }
 
 impl PyIlc {
+    /// The law's contraction along `reference` on `plant`.
+    fn worst(
+        &self,
+        py: Python<'_>,
+        plant: &PyArmPlant,
+        reference: &Bound<'_, PyAny>,
+    ) -> PyResult<Option<Contraction>> {
+        let ilc = self.build(py, plant)?;
+        let r = plant.reference(reference)?;
+        ilc.contraction(&plant.inner, &r).py_err()
+    }
+
     fn build(&self, py: Python<'_>, plant: &PyArmPlant) -> PyResult<Ilc> {
         let n = plant.inner.dof();
-        let gain =
-            |g: &Option<Py<PyAny>>, name: &str| gains(g.as_ref().map(|g| g.bind(py)), name, n);
+        let gain = |g: &Option<Py<PyAny>>, name: &str| {
+            zero_or_per_joint(g.as_ref().map(|g| g.bind(py)), name, n)
+        };
         let filter = match self.q_filter {
             None => None,
             Some(fc) => Some(QFilter::new(fc, plant.inner.options.dt).py_err()?),
@@ -506,16 +440,6 @@ impl PyIlc {
         };
         Ilc::new(law, n).py_err()
     }
-}
-
-/// A `ricon.exceptions.LearningWarning`.
-fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
-    let class = py
-        .import("ricon.exceptions")?
-        .getattr("LearningWarning")?
-        .cast_into::<PyType>()?;
-    let text = std::ffi::CString::new(message).expect("no NUL in the message");
-    PyErr::warn(py, &class, &text, 1)
 }
 
 /// Lifted (discrete-time) ILC, u ← u + L·e over trials of `samples` samples with the lifted
@@ -540,34 +464,16 @@ impl PyLiftedIlc {
         gamma: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
         let g = matrix_in(g, "G")?;
+        let blocks = [g.ncols() / samples.max(1), g.nrows() / samples.max(1)];
         let gamma = match gamma.extract::<f64>() {
             Ok(v) => vec![v],
-            Err(_) => {
-                let a = input(gamma, "gamma")?;
-                let (inputs, outputs) = (g.ncols() / samples.max(1), g.nrows() / samples.max(1));
-                if a.ndim() != 2 || a.shape() != [inputs, outputs] {
-                    return Err(raise(
-                        "ShapeError",
-                        format!(
-                            "gamma: expected a number or shape ({inputs}, {outputs}) (inputs, outputs), got {:?}",
-                            a.shape()
-                        ),
-                    ));
-                }
-                a.as_slice()?.to_vec()
-            }
+            Err(_) => array2(gamma, "gamma", blocks, "inputs, outputs")?,
         };
         let inner = py
             .detach(|| LiftedIlc::p_type(g, samples, &gamma))
             .py_err()?;
-        if inner.convergence() == Convergence::Divergent {
-            warn(
-                py,
-                &format!(
-                    "the learning gain breaks the convergence condition: ρ(I − Γ·G) = {:.4} ≥ 1",
-                    inner.spectral_radius
-                ),
-            )?;
+        if let Some(message) = inner.warning() {
+            warn(py, "LearningWarning", &message)?;
         }
         Ok(PyLiftedIlc { inner })
     }
@@ -601,11 +507,7 @@ impl PyLiftedIlc {
     }
     #[getter]
     fn convergence(&self) -> &'static str {
-        match self.inner.convergence() {
-            Convergence::Monotonic => "monotonic",
-            Convergence::Asymptotic => "asymptotic",
-            Convergence::Divergent => "divergent",
-        }
+        self.inner.convergence().name()
     }
     #[getter]
     fn samples(&self) -> usize {
@@ -633,7 +535,7 @@ impl PyLiftedIlc {
         };
         let h = if let Ok(p) = plant.cast::<PyLinearPlant>() {
             let p = p.get();
-            let r = p.signal(reference, p.inner.outputs(), "reference")?;
+            let r = signal(reference, "reference", p.inner.outputs())?;
             py.detach(|| ilc.run_linear(&p.inner, &r, trials, &reset, u0.as_deref()))
         } else if let Ok(p) = plant.cast::<PyArmPlant>() {
             let p = p.get();
@@ -682,8 +584,8 @@ impl PyCmac {
         outputs: usize,
         clip: bool,
     ) -> PyResult<Self> {
-        let lo = crate::convert::vector(lo, "lo")?;
-        let hi = crate::convert::vector(hi, "hi")?;
+        let lo = vector(lo, "lo")?;
+        let hi = vector(hi, "hi")?;
         let resolution: Vec<usize> = match resolution.extract::<usize>() {
             Ok(r) => vec![r; lo.len()],
             Err(_) => resolution.extract()?,
@@ -730,7 +632,7 @@ impl PyCmac {
         let flat = self.inner.outputs() == 1 && batch.is_some();
         let ts = match rows(target, "target", self.inner.outputs()) {
             Ok((t, _)) => t,
-            Err(_) if flat => crate::convert::vector(target, "target")?,
+            Err(_) if flat => vector(target, "target")?,
             Err(e) => return Err(e),
         };
         let inner = &mut self.inner;
@@ -740,7 +642,7 @@ impl PyCmac {
 
     /// The C table addresses x activates (one per tiling).
     fn addresses(&self, x: &Bound<'_, PyAny>) -> PyResult<Vec<usize>> {
-        let x = crate::convert::vector(x, "x")?;
+        let x = vector(x, "x")?;
         let mut out = vec![0; self.inner.tilings()];
         self.inner.addresses(&x, &mut out).py_err()?;
         Ok(out)
@@ -748,7 +650,7 @@ impl PyCmac {
 
     /// The cell x falls in, in every tiling, before addressing: (C, d) integer indices.
     fn cells<'py>(&self, py: Python<'py>, x: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let x = crate::convert::vector(x, "x")?;
+        let x = vector(x, "x")?;
         let (c, d) = (self.inner.tilings(), self.inner.dims());
         let mut out = vec![0u64; c * d];
         self.inner.cells(&x, &mut out).py_err()?;
@@ -764,15 +666,9 @@ impl PyCmac {
 
     #[setter]
     fn set_weights(&mut self, w: &Bound<'_, PyAny>) -> PyResult<()> {
-        let a = input(w, "weights")?;
-        let expected = [self.inner.memory(), self.inner.outputs()];
-        if a.shape() != expected {
-            return Err(raise(
-                "ShapeError",
-                format!("weights: expected shape {expected:?}, got {:?}", a.shape()),
-            ));
-        }
-        self.inner.set_weights(a.as_slice()?).py_err()
+        let shape = [self.inner.memory(), self.inner.outputs()];
+        let w = array2(w, "weights", shape, "memory, outputs")?;
+        self.inner.set_weights(&w).py_err()
     }
 
     #[getter]
@@ -841,8 +737,8 @@ impl PyCmacController {
         rate: f64,
     ) -> PyResult<Self> {
         let n = cmac.inner.outputs();
-        let kp = gains(Some(kp), "kp", n)?;
-        let kd = gains(Some(kd), "kd", n)?;
+        let kp = per_joint(kp, "kp", n)?;
+        let kd = per_joint(kd, "kd", n)?;
         Ok(PyCmacController {
             inner: Mutex::new(CmacController::new(cmac.inner.clone(), &kp, &kd, rate).py_err()?),
             dof: n,

@@ -33,6 +33,11 @@ fn interpolation_error_stays_under_h_squared_over_eight() {
         );
     }
     assert!(SinCosTable::new(2).is_err());
+    let table = SinCosTable::new(64).unwrap();
+    let x = [0.3, -2.0, 7.0];
+    let cos = table.map(&x, SinCosTable::cos).unwrap();
+    assert!(x.iter().zip(&cos).all(|(x, c)| *c == table.cos(*x)));
+    assert!(table.map(&[0.1, f64::NAN], SinCosTable::sin).is_err());
 }
 
 #[test]

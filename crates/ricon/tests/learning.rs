@@ -52,14 +52,14 @@ fn error_norms(ilc: &LiftedIlc, plant: &LinearPlant, trials: usize) -> Vec<f64> 
 #[test]
 fn lifted_matrix_equals_impulse_responses() {
     let plant = scalar_plant(0.9);
-    let g = plant.lifted(N);
+    let g = plant.lifted(N).unwrap();
     assert!((g - impulse_matrix(&plant, N)).amax() < 1e-12);
 }
 
 #[test]
 fn p_type_contracts_monotonically_when_the_norm_is_below_one() {
     let plant = scalar_plant(0.2);
-    let ilc = LiftedIlc::p_type(plant.lifted(N), N, &[0.9]).unwrap();
+    let ilc = LiftedIlc::p_type(plant.lifted(N).unwrap(), N, &[0.9]).unwrap();
     let t = DMatrix::identity(N, N) - 0.9 * impulse_matrix(&plant, N);
     let norm = t.singular_values().max();
     assert!(
@@ -81,7 +81,7 @@ fn p_type_contracts_monotonically_when_the_norm_is_below_one() {
 #[test]
 fn p_type_grows_before_converging_when_only_the_spectral_radius_is_below_one() {
     let plant = scalar_plant(0.9);
-    let ilc = LiftedIlc::p_type(plant.lifted(N), N, &[0.5]).unwrap();
+    let ilc = LiftedIlc::p_type(plant.lifted(N).unwrap(), N, &[0.5]).unwrap();
     let t = DMatrix::identity(N, N) - 0.5 * impulse_matrix(&plant, N);
     assert!((ilc.norm - t.singular_values().max()).abs() < 1e-9 * ilc.norm);
     assert!((ilc.spectral_radius - 0.5).abs() < 1e-12);
@@ -96,9 +96,10 @@ fn p_type_grows_before_converging_when_only_the_spectral_radius_is_below_one() {
 #[test]
 fn p_type_diverges_when_the_spectral_radius_exceeds_one() {
     let plant = scalar_plant(0.9);
-    let ilc = LiftedIlc::p_type(plant.lifted(N), N, &[2.5]).unwrap();
+    let ilc = LiftedIlc::p_type(plant.lifted(N).unwrap(), N, &[2.5]).unwrap();
     assert!((ilc.spectral_radius - 1.5).abs() < 1e-12);
     assert_eq!(ilc.convergence(), Convergence::Divergent);
+    assert!(ilc.warning().unwrap().contains("ρ(I − Γ·G) = 1.5000"));
     let e = error_norms(&ilc, &plant, 60);
     assert!(e[59] > 1e6 * e[0]);
 }
@@ -108,7 +109,7 @@ fn norm_optimal_converges_monotonically_at_its_predicted_rate() {
     let plant = scalar_plant(0.9);
     let g = impulse_matrix(&plant, N);
     let (q, r) = (1.0, 0.1);
-    let ilc = LiftedIlc::norm_optimal(plant.lifted(N), N, q, r).unwrap();
+    let ilc = LiftedIlc::norm_optimal(plant.lifted(N).unwrap(), N, q, r).unwrap();
     let sigma = g.singular_values().min();
     let rho = r / (q * sigma * sigma + r);
     assert!((ilc.norm - rho).abs() < 1e-9, "{} vs {rho}", ilc.norm);
@@ -258,10 +259,18 @@ fn contraction_matches_the_lagrange_mass_matrix() {
         .fold(0.0, f64::max);
     assert!((c.spectral_radius - rho).abs() < 1e-9, "{c:?} vs {rho}");
     assert!(rho < 1.0 && c.norm > 1.0, "{c:?}");
+    assert_eq!(c.convergence(), Convergence::Asymptotic);
+    assert!(c.warning().is_none());
     // With the exact inertia, Ψ = s·M makes I − ΨM⁻¹ = (1 − s)·I at every sample.
     let exact = Ilc::new(inertia_law(0.7, &[0.0; 6], &[0.0; 6]), 6).unwrap();
     let c = exact.contraction(&plant, &reference).unwrap().unwrap();
     assert!((c.spectral_radius - 0.3).abs() < 1e-9 && (c.norm - 0.3).abs() < 1e-9);
+    assert_eq!(c.convergence(), Convergence::Monotonic);
+    // s = 2.5 gives |1 − s| = 1.5 at every sample: divergent, and said so with the quantity.
+    let over = Ilc::new(inertia_law(2.5, &[0.0; 6], &[0.0; 6]), 6).unwrap();
+    let c = over.contraction(&plant, &reference).unwrap().unwrap();
+    assert_eq!(c.convergence(), Convergence::Divergent);
+    assert!(c.warning().unwrap().contains("= 1.5000 ≥ 1"), "{c:?}");
     let none = Ilc::new(inertia_law(1.0, &[1.0; 6], &[1.0; 6]), 6).unwrap();
     assert!(Ilc::new(
         IlcLaw {

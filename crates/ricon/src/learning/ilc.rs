@@ -18,6 +18,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use super::lifted::Convergence;
 use super::q_filter::QFilter;
 use super::trial::{in_trial, ArmPlant, History, Reference, Reset};
 use crate::arm::dynamics::actuator::add_reflected_inertia;
@@ -298,4 +299,22 @@ pub struct Contraction {
     pub spectral_radius: f64,
     pub norm: f64,
     pub sample: usize,
+}
+
+impl Contraction {
+    /// What the worst spectral radius and norm guarantee.
+    pub fn convergence(&self) -> Convergence {
+        Convergence::of(self.spectral_radius, self.norm)
+    }
+
+    /// The warning for a gain that breaks the convergence condition, with the quantity and
+    /// where; `None` when the law converges.
+    pub fn warning(&self) -> Option<String> {
+        (self.convergence() == Convergence::Divergent).then(|| {
+            format!(
+                "the learning gain breaks the convergence condition: ρ(I − Ψ·M⁻¹) = {:.4} ≥ 1 at sample {}",
+                self.spectral_radius, self.sample
+            )
+        })
+    }
 }

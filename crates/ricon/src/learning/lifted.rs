@@ -38,6 +38,28 @@ pub enum Convergence {
     Divergent,
 }
 
+impl Convergence {
+    /// The verdict of a spectral radius ρ(T) and a 2-norm ‖T‖₂ of the iteration matrix T.
+    pub fn of(spectral_radius: f64, norm: f64) -> Convergence {
+        if spectral_radius >= 1.0 {
+            Convergence::Divergent
+        } else if norm < 1.0 {
+            Convergence::Monotonic
+        } else {
+            Convergence::Asymptotic
+        }
+    }
+
+    /// The lower-case name: "monotonic", "asymptotic" or "divergent".
+    pub fn name(self) -> &'static str {
+        match self {
+            Convergence::Monotonic => "monotonic",
+            Convergence::Asymptotic => "asymptotic",
+            Convergence::Divergent => "divergent",
+        }
+    }
+}
+
 /// A lifted learning law u ← u + L·e for trials of `samples` samples of `inputs` inputs and
 /// `outputs` outputs.
 #[derive(Debug, Clone)]
@@ -141,14 +163,20 @@ impl LiftedIlc {
         &self.g
     }
 
+    /// What ρ(I − L·G) and ‖I − L·G‖₂ guarantee.
     pub fn convergence(&self) -> Convergence {
-        if self.norm < 1.0 {
-            Convergence::Monotonic
-        } else if self.spectral_radius < 1.0 {
-            Convergence::Asymptotic
-        } else {
-            Convergence::Divergent
-        }
+        Convergence::of(self.spectral_radius, self.norm)
+    }
+
+    /// The warning for a law that breaks the convergence condition (only a P-type gain can:
+    /// the norm-optimal law converges by construction); `None` when it converges.
+    pub fn warning(&self) -> Option<String> {
+        (self.convergence() == Convergence::Divergent).then(|| {
+            format!(
+                "the learning gain breaks the convergence condition: ρ(I − Γ·G) = {:.4} ≥ 1",
+                self.spectral_radius
+            )
+        })
     }
 
     /// Learn on a linear plant: `reference` holds y_d(1..N) (N × outputs); each trial starts

@@ -5,7 +5,8 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::error::{check_vector, Error, Result};
+use super::trial::check_lifted_size;
+use crate::error::{check_vector, invalid, Error, Result};
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearPlant {
@@ -44,6 +45,27 @@ impl LinearPlant {
         })
     }
 
+    /// A (nx × nx), B (nx × nu) and C (ny × nx) as matrices, and x(0) (nx; zero when `None`).
+    pub fn from_matrices(
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
+        c: &DMatrix<f64>,
+        x0: Option<&[f64]>,
+    ) -> Result<Self> {
+        let nx = a.nrows();
+        if a.ncols() != nx || b.nrows() != nx || c.ncols() != nx {
+            return Err(Error::Shape {
+                arg: "A, B, C",
+                expected: "(nx, nx), (nx, nu), (ny, nx)".into(),
+                got: format!("{:?}, {:?}, {:?}", a.shape(), b.shape(), c.shape()),
+            });
+        }
+        let zero = vec![0.0; nx];
+        let row = |m: &DMatrix<f64>| m.transpose().as_slice().to_vec();
+        let dims = (nx, b.ncols(), c.nrows());
+        LinearPlant::new(&row(a), &row(b), &row(c), x0.unwrap_or(&zero), dims)
+    }
+
     pub fn states(&self) -> usize {
         self.a.nrows()
     }
@@ -72,10 +94,14 @@ impl LinearPlant {
         Ok(())
     }
 
-    /// The lifted matrix G ((N·ny) × (N·nu)) of a trial of N samples: block (i, j) = C·A^{i−j}·B
-    /// for i ≥ j, zero above the diagonal.
-    pub fn lifted(&self, samples: usize) -> DMatrix<f64> {
+    /// The lifted matrix G ((N·ny) × (N·nu)) of a trial of N ≥ 1 samples: block (i, j) =
+    /// C·A^{i−j}·B for i ≥ j, zero above the diagonal. Larger than 1 GiB is an error.
+    pub fn lifted(&self, samples: usize) -> Result<DMatrix<f64>> {
         let (nu, ny) = (self.inputs(), self.outputs());
+        if samples == 0 {
+            return Err(invalid("samples", "at least 1", "0"));
+        }
+        check_lifted_size(samples.saturating_mul(ny), samples.saturating_mul(nu))?;
         let mut g = DMatrix::zeros(samples * ny, samples * nu);
         let mut power_b = self.b.clone();
         for k in 0..samples {
@@ -86,6 +112,6 @@ impl LinearPlant {
             }
             power_b = &self.a * power_b;
         }
-        g
+        Ok(g)
     }
 }

@@ -182,7 +182,16 @@ pub struct ArmPlant {
 }
 
 impl ArmPlant {
+    /// The arm `model` under PD feedback with gains `kp`, `kd` (n each), simulated with
+    /// `options` (the period dt > 0 s is the learned input's sample time).
     pub fn new(model: ArmModel, kp: &[f64], kd: &[f64], options: SimOptions) -> Result<Self> {
+        if !(options.dt.is_finite() && options.dt > 0.0) {
+            return Err(crate::error::invalid(
+                "dt",
+                "a finite time step > 0 s",
+                options.dt.to_string(),
+            ));
+        }
         crate::error::check_len("kp", kp, model.dof())?;
         let feedback = Pd::new(kp, kd)?;
         Ok(ArmPlant {

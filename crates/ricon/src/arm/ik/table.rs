@@ -64,6 +64,12 @@ impl SinCosTable {
     pub fn cos(&self, x: f64) -> f64 {
         self.sin(x + std::f64::consts::FRAC_PI_2)
     }
+
+    /// `f` (such as [`SinCosTable::sin`]) of every angle of `x` (rad), which must be finite.
+    pub fn map(&self, x: &[f64], f: fn(&SinCosTable, f64) -> f64) -> Result<Vec<f64>> {
+        crate::error::check_finite("x", x)?;
+        Ok(x.iter().map(|v| f(self, *v)).collect())
+    }
 }
 
 /// Seeds for the numeric solver indexed by tool position.
