@@ -79,7 +79,10 @@ class IKSolution:
     @property
     def status(
         self,
-    ) -> Literal["solved", "inside_shoulder_offset", "out_of_reach", "joint_limit"] | NDArray[np.str_]: ...
+    ) -> (
+        Literal["solved", "inside_shoulder_offset", "out_of_reach", "joint_limit"]
+        | NDArray[np.str_]
+    ): ...
 
 @final
 class ArmModel:

@@ -10,7 +10,8 @@ error; whole trials run in Rust.
   acceleration error, all three PID-type; ``inertia=robot`` shapes Ψ by the model's mass matrix.
   ``run(plant, reference, trials)`` returns an ``ILCHistory`` (error per trial and joint, the
   learned input, the last run); ``contraction`` gives ρ and ‖·‖ of I − Ψ·M⁻¹ along the reference,
-  and ``run`` warns (``LearningWarning``) when ρ ≥ 1.
+  ``convergence`` the verdict ("monotonic", "asymptotic", "divergent") as for ``LiftedILC``, and
+  ``run`` warns (``LearningWarning``) when it is divergent (ρ ≥ 1).
 - ``LiftedILC.p_type(G, N, gamma)``, ``LiftedILC.norm_optimal(G, N, q, r)``: discrete ILC in lifted
   form, with G from ``LinearPlant.lifted(N)`` or ``ArmPlant.linearise(reference)``; its
   ``spectral_radius``, ``norm`` and ``convergence`` ("monotonic", "asymptotic", "divergent").
