@@ -1,7 +1,7 @@
 """Type stubs of the native extension (checked against it by mypy.stubtest in `make test`)."""
 
 import os
-from typing import Any, ClassVar, final
+from typing import Any, ClassVar, Literal, final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -76,6 +76,13 @@ class IKSolution:
     def reason(self) -> str | None: ...
     @property
     def failure_code(self) -> Any: ...
+    @property
+    def status(
+        self,
+    ) -> (
+        Literal["solved", "inside_shoulder_offset", "out_of_reach", "joint_limit"]
+        | NDArray[np.str_]
+    ): ...
 
 @final
 class ArmModel:
@@ -659,6 +666,9 @@ class ILC:
         u0: ArrayLike | None = None,
     ) -> ILCHistory: ...
     def contraction(self, plant: ArmPlant, reference: Any) -> tuple[float, float, int] | None: ...
+    def convergence(
+        self, plant: ArmPlant, reference: Any
+    ) -> Literal["monotonic", "asymptotic", "divergent"] | None: ...
 
 @final
 class LiftedILC:
@@ -673,7 +683,7 @@ class LiftedILC:
     @property
     def norm(self) -> float: ...
     @property
-    def convergence(self) -> str: ...
+    def convergence(self) -> Literal["monotonic", "asymptotic", "divergent"]: ...
     @property
     def samples(self) -> int: ...
     def run(
@@ -937,6 +947,10 @@ class NumericIKSolution:
     def q(self) -> F64: ...
     @property
     def success(self) -> Any: ...
+    @property
+    def status(
+        self,
+    ) -> Literal["converged", "iteration_limit", "stalled"] | NDArray[np.str_]: ...
     @property
     def position_error(self) -> Any: ...
     @property
