@@ -1,4 +1,4 @@
-"""ricon's URDF arms against Pinocchio: the UR5 and the Panda of ``data/urdf`` loaded by both,
+"""ricon's URDF arms against Pinocchio: the UR5 and the Panda of ``ricon/data/urdf`` loaded by both,
 FK, base-frame Jacobian, RNEA and mass matrix compared to 1e-10 on seeded random states, then
 timed side by side. Pinocchio merges fixed-attached links as ricon does; the Panda's fingers
 (prismatic joints off the chain) are locked and given zero inertia so both see the same arm.
@@ -11,8 +11,9 @@ import pinocchio as pin
 from bench_kinematics import best_time, print_table
 
 import ricon
+from ricon import data
 
-DATA = pathlib.Path(__file__).parents[1] / "data" / "urdf"
+DATA = data.path("urdf")
 ARMS = [("ur5_robot.urdf", "base_link", "tool0"), ("panda.urdf", "panda_link0", "panda_hand")]
 
 

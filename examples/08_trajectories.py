@@ -1,12 +1,10 @@
 """Joint and Cartesian trajectories for the PUMA 560: the 4-3-4 textbook case, time scheduling
 under limits, Taylor's bounded-deviation line, and a taught program executed in simulation."""
 
-from pathlib import Path
-
 import numpy as np
 
 import ricon
-from ricon import control, sim
+from ricon import control, data, sim
 from ricon import trajectory as tj
 
 deg = np.pi / 180
@@ -32,7 +30,7 @@ path = tj.taylor(puma, T0, T1, delta=1e-4)
 print(f"Taylor: {len(path.r)} knots, true largest deviation {path.max_deviation * 1e3:.3f} mm")
 
 # A taught program from TOML, played back and executed under computed torque.
-program = tj.Program.load(Path(__file__).parent / "programs" / "pick_and_place.toml")
+program = tj.Program.load(data.path("programs/pick_and_place.toml"))
 traj = program.play(puma)
 res = sim.simulate(puma, control.ComputedTorque(puma, 400.0, 40.0), traj, dt=1e-3)
 print(f"{program.name}: {len(program)} points, {traj.duration:.2f} s, ", end="")

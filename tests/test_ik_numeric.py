@@ -1,12 +1,11 @@
 """Numeric IK from Python: agrees with the closed form from nearby seeds, solves batches in
 parallel and along a path with warm starts, honours the mask, and refuses bad input."""
 
-import pathlib
-
 import numpy as np
 import pytest
 
 import ricon
+from ricon import data
 from ricon.exceptions import ArgumentError, NonFiniteError, ShapeError
 
 PUMA = ricon.models.puma560()
@@ -78,9 +77,7 @@ def test_tables():
 
 
 def test_posture_picks_among_a_redundant_arms_solutions():
-    panda = ricon.models.from_urdf(
-        pathlib.Path(__file__).parents[1] / "data" / "urdf" / "panda.urdf", tip="panda_hand"
-    )
+    panda = ricon.models.from_urdf(data.path("urdf/panda.urdf"), tip="panda_hand")
     lo, hi = np.array(panda.limits).T
     centre, span = (lo + hi) / 2, hi - lo
     rng = np.random.default_rng(4)

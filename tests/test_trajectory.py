@@ -1,12 +1,11 @@
 """ricon.trajectory from Python: shapes, the textbook 4-3-4 case, derivatives against finite
 differences, limits, concatenation, simulation of a trajectory, and typed errors."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 import ricon
+from ricon import data
 from ricon import trajectory as tj
 from ricon import transforms as tf
 from ricon.exceptions import (
@@ -239,7 +238,7 @@ def test_cartesian_path_transitions_and_errors():
         tj.CartesianPath(np.stack([T0, T1]), [0.0, 1.0], orientation="euler")
 
 
-PROGRAM = Path(__file__).parent.parent / "examples" / "programs" / "pick_and_place.toml"
+PROGRAM = data.path("programs/pick_and_place.toml")
 
 
 def test_taught_program_plays_and_simulates():

@@ -1,15 +1,14 @@
 """URDF arms from Python: the shipped UR5 and Panda load, agree with RNEA = Lagrange checks
 through the Jacobian (finite differences), solve numeric IK, and bad files raise ModelError."""
 
-import pathlib
-
 import numpy as np
 import pytest
 
 import ricon
+from ricon import data
 from ricon.exceptions import ModelError
 
-DATA = pathlib.Path(__file__).parents[1] / "data" / "urdf"
+DATA = data.path("urdf")
 
 
 def test_shipped_arms_load_and_their_jacobian_is_the_derivative_of_fk():

@@ -9,6 +9,7 @@ library; :mod:`ricon.plot` and the report load matplotlib when used.
 from ricon import (
     calibration,
     control,
+    data,
     exceptions,
     learning,
     mobile,
@@ -32,6 +33,7 @@ __all__ = [
     "ArmModel",
     "calibration",
     "control",
+    "data",
     "IKSolution",
     "Link",
     "NumericIKSolution",

@@ -9,7 +9,7 @@ use ricon::Error;
 #[test]
 fn written_tables_read_back_to_the_same_arm() {
     let text = std::fs::read_to_string(format!(
-        "{}/../../data/urdf/ur5_robot.urdf",
+        "{}/../../python/ricon/data/urdf/ur5_robot.urdf",
         env!("CARGO_MANIFEST_DIR")
     ))
     .unwrap();

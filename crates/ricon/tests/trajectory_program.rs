@@ -8,7 +8,7 @@ use ricon::spatial::Pose;
 use ricon::trajectory::{point_to_point, Coordination, Program, Target};
 use ricon::Error;
 
-const EXAMPLE: &str = include_str!("../../../examples/programs/pick_and_place.toml");
+const EXAMPLE: &str = include_str!("../../../python/ricon/data/programs/pick_and_place.toml");
 
 fn ik() -> impl FnMut(&ArmModel, &mut ArmData, &Pose, &str, &[f64]) -> ricon::Result<Vec<f64>> {
     let solver = Puma560Ik::new(&puma560()).unwrap();

@@ -16,7 +16,10 @@ use ricon::spatial::{homogeneous, rot_axis, rpy};
 use ricon::Error;
 
 fn read(name: &str) -> String {
-    let path = format!("{}/../../data/urdf/{name}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../../python/ricon/data/urdf/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     std::fs::read_to_string(path).unwrap()
 }
 

@@ -4,19 +4,18 @@ run with held-out poses."""
 
 from __future__ import annotations
 
-import pathlib
 import time
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ricon import ArmModel, calibration, models
+from ricon import ArmModel, calibration, data, models
 from ricon.report import Chapter, Context, Section
 
 TITLE = "Any arm: numeric IK, redundancy and calibration"
 STEPS = 4
-PANDA = pathlib.Path(__file__).parents[3] / "data" / "urdf" / "panda.urdf"
+PANDA = data.path("urdf/panda.urdf")
 #: q5 values (rad) approaching the wrist singularity, and the iteration caps tried at each.
 Q5 = (0.5, 0.05, 5e-3, 5e-4)
 CAPS = range(1, 41)

@@ -5,20 +5,19 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 import ricon
-from ricon import control, sim
+from ricon import control, data, sim
 from ricon import trajectory as tj
 from ricon import transforms as tf
 from ricon.report import Chapter, Context, Section
 
 TITLE = "Trajectory planning for the PUMA 560"
 STEPS = 3
-PROGRAM = Path(__file__).resolve().parents[3] / "examples" / "programs" / "pick_and_place.toml"
+PROGRAM = data.path("programs/pick_and_place.toml")
 
 # Joint limits for the demonstration (rad/s, rad/s², rad/s³): indicative PUMA 560 values, wrist
 # joints twice as fast as the arm joints; the published model carries no rate limits.
