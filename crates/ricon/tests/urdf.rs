@@ -166,6 +166,65 @@ fn malformed_files_and_chains_are_refused_with_the_reason() {
     );
 }
 
+/// A URDF tree from (parent, child, joint type) triples; every link a point mass on its joint.
+fn tree(joints: &[(&str, &str, &str)]) -> String {
+    let mut links: Vec<&str> = vec![joints[0].0];
+    links.extend(joints.iter().map(|j| j.1));
+    let mut text = String::from(r#"<robot name="t">"#);
+    for l in links {
+        text += &format!(r#"<link name="{l}"/>"#);
+    }
+    for (k, (parent, child, kind)) in joints.iter().enumerate() {
+        text += &format!(
+            r#"<joint name="j{k}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>
+            <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>"#
+        );
+    }
+    text + "</robot>"
+}
+
+#[test]
+fn without_a_tip_the_longest_chain_in_moving_joints_is_the_arm_and_ties_are_named() {
+    let model_detail = |r: Result<_, Error>| match r {
+        Err(Error::Model { detail }) => detail,
+        other => panic!("{other:?}"),
+    };
+    // A two-joint arm with a fixed sensor on its first link and a one-joint side branch.
+    let arm = tree(&[
+        ("base", "l1", "revolute"),
+        ("l1", "sensor", "fixed"),
+        ("l1", "l2", "revolute"),
+        ("base", "side", "revolute"),
+        ("l2", "flange", "fixed"),
+    ]);
+    let model = from_urdf(&arm, "arm", None, None).unwrap();
+    assert_eq!(model.dof(), 2);
+    let named = from_urdf(&arm, "arm", None, Some("flange")).unwrap();
+    assert_eq!(largest_difference(&model, &named, 3), 0.0);
+    // Two fingers of one joint each on l2: the end links tie and are listed.
+    let hand = tree(&[
+        ("base", "l1", "revolute"),
+        ("l1", "left", "prismatic"),
+        ("l1", "right", "prismatic"),
+    ]);
+    let detail = model_detail(from_urdf(&hand, "hand", None, None));
+    assert!(
+        detail.contains(r#"["left", "right"] with 2 moving joints"#),
+        "{detail}"
+    );
+    // The UR5's two tool frames on wrist 3 and the Panda's two fingers tie in the same way.
+    let detail = model_detail(from_urdf(&read("ur5_robot.urdf"), "ur5", None, None));
+    assert!(
+        detail.contains(r#"["ee_link", "tool0"] with 6"#),
+        "{detail}"
+    );
+    let detail = model_detail(from_urdf(&read("panda.urdf"), "panda", None, None));
+    assert!(
+        detail.contains(r#"["panda_leftfinger", "panda_rightfinger"] with 8"#),
+        "{detail}"
+    );
+}
+
 /// FK, base Jacobian, RNEA and M of two arms on seeded random states, largest difference.
 fn largest_difference(a: &ArmModel, b: &ArmModel, seed: u64) -> f64 {
     let n = a.dof();

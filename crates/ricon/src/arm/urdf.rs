@@ -204,7 +204,8 @@ fn check_tree(robot: &urdf_rs::Robot) -> std::result::Result<(), String> {
 }
 
 /// The arm of `urdf` (the text of a URDF file, named `source` in messages) from `base` to `tip`
-/// (link names; None: the root link, and the one leaf the chain from the base reaches).
+/// (link names; None: the root link, and the end of the longest chain below the base counted in
+/// moving joints, an error naming the end links when several tie).
 pub fn from_urdf(
     urdf: &str,
     source: &str,
@@ -235,7 +236,7 @@ pub fn from_urdf(
     let base = base.unwrap_or(&root.name);
     let tip = match tip {
         Some(t) => t.to_owned(),
-        None => leaf(&robot, base).map_err(|d| model_error(source, d))?,
+        None => longest_leaf(&robot, base).map_err(|d| model_error(source, d))?,
     };
     for name in [base, tip.as_str()] {
         if !links.contains_key(name) {
@@ -259,24 +260,35 @@ pub fn from_urdf(
     build(&robot.name, &chain, &links, source)
 }
 
-/// The single leaf below `base` when the tree does not branch there.
-fn leaf(robot: &urdf_rs::Robot, base: &str) -> std::result::Result<String, String> {
-    let mut at = base.to_owned();
-    // Each step goes one joint down; more steps than joints would be a cycle.
-    for _ in 0..=robot.joints.len() {
-        let children: Vec<&urdf_rs::Joint> = robot
-            .joints
-            .iter()
-            .filter(|j| j.parent.link == at)
-            .collect();
-        match children.as_slice() {
-            [] => return Ok(at),
-            [one] => at = one.child.link.clone(),
-            many => {
-                let names: Vec<&str> = many.iter().map(|j| j.child.link.as_str()).collect();
-                return Err(format!(
-                    "the tree branches at link {at:?} into {names:?}; name the tip link"
-                ));
+/// The end link of the longest chain below `base`, counted in moving joints: the arm a file
+/// describes when no tip is named. Several end links tying for the longest is an error that
+/// names them (a tool frame or a gripper's fingers, say, for the caller to choose from).
+fn longest_leaf(robot: &urdf_rs::Robot, base: &str) -> std::result::Result<String, String> {
+    // Depth first, children in file order; (link, moving joints above it).
+    let mut open = vec![(base, 0usize)];
+    let (mut most, mut ends) = (0usize, Vec::<&str>::new());
+    // A tree has at most one link more than joints, and the last pass finds `open` empty; more
+    // passes would be a cycle.
+    for _ in 0..robot.joints.len() + 2 {
+        let Some((at, moving)) = open.pop() else {
+            return match ends.as_slice() {
+                [one] => Ok((*one).to_owned()),
+                _ => Err(format!(
+                    "the tree below link {base:?} branches into end links {ends:?} with \
+                     {most} moving joints each; name the tip link"
+                )),
+            };
+        };
+        let below = open.len();
+        for j in robot.joints.iter().rev().filter(|j| j.parent.link == at) {
+            let step = usize::from(!matches!(j.joint_type, urdf_rs::JointType::Fixed));
+            open.push((j.child.link.as_str(), moving + step));
+        }
+        if open.len() == below {
+            if moving > most {
+                (most, ends) = (moving, vec![at]);
+            } else if moving == most {
+                ends.push(at);
             }
         }
     }
