@@ -8,10 +8,8 @@ import numpy as np
 import ricon
 from ricon import calibration
 
-DATA = pathlib.Path(__file__).parents[1] / "data" / "urdf"
-
 # A 7-joint Panda from its URDF (the hand is the tip), written back as URDF and as a link table.
-panda = ricon.models.from_urdf(DATA / "panda.urdf", tip="panda_hand")
+panda = ricon.models.panda()
 print(panda)
 with tempfile.TemporaryDirectory() as folder:
     urdf = pathlib.Path(folder) / "panda.urdf"
