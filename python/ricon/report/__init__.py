@@ -10,6 +10,7 @@ figure)`` writes its text, table and summary lines from the same result.
 from __future__ import annotations
 
 import html
+import importlib.util
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -17,6 +18,19 @@ from pathlib import Path
 from typing import Any
 
 from ricon import __version__
+
+#: The modules of the ``report`` extra (``pip install 'ricon[report]'``).
+EXTRA = ("matplotlib", "tqdm")
+
+
+class MissingExtraError(ImportError):
+    """The report extra is not installed; the message is the one line telling how to get it."""
+
+
+def require_extra() -> None:
+    """MissingExtraError when a module of the report extra cannot be imported."""
+    if any(importlib.util.find_spec(m) is None for m in EXTRA):
+        raise MissingExtraError("ricon demo needs the report extra: pip install 'ricon[report]'")
 
 
 @dataclass
@@ -112,7 +126,9 @@ def write_html(out: Path, chapters: list[Chapter], seconds: float) -> Path:
 
 
 def build(out: Path, progress: bool = True) -> tuple[Path, list[Chapter]]:
-    """Build every chapter into the folder ``out``; returns the index path and the chapters."""
+    """Build every chapter into the folder ``out``; returns the index path and the chapters.
+    MissingExtraError without the report extra."""
+    require_extra()
     import matplotlib
 
     matplotlib.use("Agg")
