@@ -1,16 +1,25 @@
 # ricon: the README's two commands, `make demo` and `make test`, plus `make bench`.
 # Everything the project needs is installed here, into .venv (and .venv-bench for the peers).
+# `make test` and `make demo` use the built wheel, installed as a user installs it (the tests
+# import it from site-packages); `make develop` is the editable install for working on ricon.
 
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 BENCH  := .venv-bench
 OUT    ?= ricon-report
+# One abi3 wheel (CPython >= 3.11); maturin's audit refuses it if it is not manylinux_2_35
+# (the libm and libc symbol versions of this glibc 2.36 machine allow no older policy).
+WHEELS := target/wheels
+MANYLINUX := manylinux_2_35
+# What the install test's fresh virtual environment installs from, without PyPI.
+WHEELHOUSE := target/wheelhouse
+RUN_DEPS   := "numpy>=1.26" "matplotlib>=3.8" "tqdm>=4.66"
 
-DEV_DEPS   := "maturin>=1.7,<2" "numpy>=1.26" "matplotlib>=3.8" "tqdm>=4.66" "pytest>=8" "ruff>=0.6" "mypy>=1.11"
+DEV_DEPS   := "maturin>=1.7,<2" $(RUN_DEPS) "pytest>=8" "ruff>=0.6" "mypy>=1.11" "example-robot-data>=6"
 BENCH_DEPS := "maturin>=1.7,<2" "numpy>=2" "pin>=3" "roboticstoolbox-python>=1.1" "ruckig>=0.12" "matplotlib>=3.8" "tqdm>=4.66"
 
-.PHONY: demo test bench develop rust-checks python-checks examples clean
+.PHONY: demo test bench develop wheel install wheelhouse rust-checks python-checks examples clean
 
 $(BIN)/.ready: pyproject.toml Makefile
 	$(PYTHON) -m venv $(VENV)
@@ -18,11 +27,25 @@ $(BIN)/.ready: pyproject.toml Makefile
 	$(BIN)/python -m pip install --quiet $(DEV_DEPS)
 	touch $@
 
-# Build the Rust extension in release mode into the virtual environment.
+# Editable install for development: the Rust extension in release mode, python/ on the path.
 develop: $(BIN)/.ready
 	VIRTUAL_ENV=$(abspath $(VENV)) $(BIN)/maturin develop --release --quiet
 
-demo: develop
+# The release wheel, built once per `make` run (the targets below share it).
+wheel: $(BIN)/.ready
+	rm -f $(WHEELS)/ricon-*.whl
+	$(BIN)/maturin build --release --quiet --compatibility $(MANYLINUX) --out $(WHEELS)
+
+# The wheel installed (not editable) into .venv, replacing any editable install.
+install: wheel
+	$(BIN)/python -m pip install --quiet --force-reinstall --no-deps $(WHEELS)/ricon-*.whl
+
+wheelhouse: wheel
+	rm -rf $(WHEELHOUSE)
+	$(BIN)/python -m pip download --quiet --dest $(WHEELHOUSE) --only-binary :all: $(RUN_DEPS)
+	cp $(WHEELS)/ricon-*.whl $(WHEELHOUSE)/
+
+demo: install
 	$(BIN)/ricon demo --out $(OUT)
 
 rust-checks:
@@ -30,14 +53,19 @@ rust-checks:
 	cargo clippy --workspace --all-targets -- -D warnings
 	cargo test --release
 
-python-checks: develop
+# pytest against the installed wheel (RICON_INSTALLED: tests/test_install.py checks it is), with
+# a fresh virtual environment made from the wheelhouse for the user's first commands.
+python-checks: install wheelhouse
 	$(BIN)/ruff check python tests examples benches
 	$(BIN)/ruff format --check python tests examples benches
 	$(BIN)/python -m mypy.stubtest ricon._ricon --ignore-missing-stub --allowlist tests/stubtest_allowlist.txt
-	$(BIN)/python -m pytest -q
+	RICON_INSTALLED=1 RICON_WHEELHOUSE=$(abspath $(WHEELHOUSE)) $(BIN)/python -m pytest -q
 
-examples: develop
-	@for f in examples/*.py; do echo "== $$f"; MPLBACKEND=Agg $(BIN)/python $$f || exit 1; done
+# Each example from a scratch folder, so nothing but the installed package is on the path.
+examples: install
+	@scratch=$$(mktemp -d) && for f in examples/*.py; do echo "== $$f"; \
+	  cp $$f $$scratch/ && (cd $$scratch && MPLBACKEND=Agg $(abspath $(BIN))/python $$(basename $$f)) || exit 1; \
+	done; rm -rf $$scratch
 
 test: rust-checks python-checks examples
 

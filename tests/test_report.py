@@ -4,21 +4,15 @@ import subprocess
 import sys
 
 
-def test_demo_writes_the_report(tmp_path):
-    out = tmp_path / "report"
-    run = subprocess.run(
-        [sys.executable, "-m", "ricon.cli", "demo", "--out", str(out), "--no-progress"],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    assert "report written to" in run.stdout and "Kinematics of the PUMA 560" in run.stdout
-    assert "Dynamics and control of the PUMA 560" in run.stdout
-    assert "Trajectory planning for the PUMA 560" in run.stdout
-    assert "Wheeled mobile robots" in run.stdout
-    assert "Learning control of the PUMA 560" in run.stdout
-    assert "Planning and control of wheeled robots" in run.stdout
-    assert "Any arm: numeric IK, redundancy and calibration" in run.stdout
+def test_demo_writes_the_report(demo_report):
+    stdout, out = demo_report
+    assert "report written to" in stdout and "Kinematics of the PUMA 560" in stdout
+    assert "Dynamics and control of the PUMA 560" in stdout
+    assert "Trajectory planning for the PUMA 560" in stdout
+    assert "Wheeled mobile robots" in stdout
+    assert "Learning control of the PUMA 560" in stdout
+    assert "Planning and control of wheeled robots" in stdout
+    assert "Any arm: numeric IK, redundancy and calibration" in stdout
     index = (out / "index.html").read_text()
     pngs = sorted(p.name for p in out.glob("*.png"))
     assert pngs == [
