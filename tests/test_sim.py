@@ -15,7 +15,8 @@ def test_computed_torque_follows_the_error_dynamics(puma):
     ct = control.ComputedTorque(puma, w * w, 2 * w)
     target = np.array([0.2, 0.6, -0.3, 0.4, 0.5, 0.1])
     res = sim.simulate(puma, ct, target, dt=1e-3, t_end=1.0, q0=np.zeros(6))
-    assert res.q.shape == (1000, 6) and res.t.shape == (1000,)
+    # One second at 1 ms: t = 0 … 1 s, the same 1001 samples a 1-s trajectory gives.
+    assert res.q.shape == (1001, 6) and res.t.shape == (1001,)
     expected = (target + w * target * res.t[:, None]) * np.exp(-w * res.t[:, None])
     assert np.abs(res.error - expected).max() < 2e-2 * np.abs(target).max()
 
@@ -129,12 +130,13 @@ def test_dormand_prince_dense_output_between_control_steps(puma):
         atol=1e-12,
         samples_per_step=5,
     )
-    assert coarse.t_dense.shape == (150,) and coarse.q_dense.shape == (150, 6)
+    # 31 control steps (t = 0 … 0.3 s), five dense samples each.
+    assert coarse.t_dense.shape == (155,) and coarse.q_dense.shape == (155, 6)
     # Zero torque: the control period does not change the motion, so a fine RK4 run is the
-    # reference at the dense output's times.
+    # reference at the dense output's times (the fine run's 151 reach t = 0.3 s).
     fine = sim.simulate(puma, free, puma.qn, dt=2e-3, t_end=0.3)
-    np.testing.assert_allclose(coarse.t_dense, fine.t, atol=1e-12)
-    np.testing.assert_allclose(coarse.q_dense, fine.q, atol=1e-7)
+    np.testing.assert_allclose(coarse.t_dense[:151], fine.t, atol=1e-12)
+    np.testing.assert_allclose(coarse.q_dense[:151], fine.q, atol=1e-7)
     assert sim.simulate(puma, free, puma.qn, dt=1e-2, t_end=0.3).t_dense.shape == (0,)
     with pytest.raises(ArgumentError, match="samples_per_step"):
         sim.simulate(puma, free, puma.qn, dt=1e-2, t_end=0.3, samples_per_step=3)

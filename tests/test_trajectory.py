@@ -268,6 +268,10 @@ def test_program_errors_name_file_line_and_field(tmp_path):
     far += "position = [3, 0, 0]\nrpy_deg = [0, 0, 0]\n"
     with pytest.raises(ProgramError, match=r":3: point \"#2\"\.position"):
         tj.Program.parse(far).play(ricon.models.puma560())
+    # The branch label is checked where it is read, before the program plays.
+    with pytest.raises(ProgramError, match=r":6: point \"#2\"\.config: expected three letters"):
+        tj.Program.parse(far + 'config = "lux"\n')
+    assert tj.Program.parse(far + 'config = "RDF"\n').points[1]["config"] == "rdf"
 
 
 def test_motion_modes_over_taught_points():

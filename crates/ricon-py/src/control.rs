@@ -2,13 +2,13 @@
 
 use std::sync::Mutex;
 
-use numpy::{PyArray1, PyUntypedArrayMethods};
+use numpy::PyArray1;
 use pyo3::prelude::*;
 use ricon::control::{self as ctl, ArmController, Setpoint};
 
 use crate::arm::PyArmModel;
-use crate::convert::{input, small_vector};
-use crate::errors::{raise, IntoPy};
+use crate::convert::{gain_count, gains, small_vector};
+use crate::errors::IntoPy;
 
 /// A controller built in Rust, shared behind a lock so Python can step it or hand it to the
 /// simulator.
@@ -81,26 +81,6 @@ impl PyController {
     }
 }
 
-fn gains(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>> {
-    // A scalar gain applies to every joint.
-    if let Ok(g) = obj.extract::<f64>() {
-        return Ok(vec![g; n]);
-    }
-    small_vector(obj, name, n)
-}
-
-/// The joint count implied by the gains, or `dof` when they are scalars.
-fn dof_of(kp: &Bound<'_, PyAny>, dof: Option<usize>) -> PyResult<usize> {
-    match (dof, kp.extract::<f64>().is_ok()) {
-        (Some(n), _) => Ok(n),
-        (None, false) => Ok(input(kp, "kp")?.len()),
-        (None, true) => Err(raise(
-            "ArgumentError",
-            "dof: give the number of joints when the gains are scalars".into(),
-        )),
-    }
-}
-
 /// Independent-joint PD: τ = Kp·e + Kd·ė with e = q_d − q (gains per joint, or one for all).
 #[pyfunction]
 #[pyo3(name = "PD", signature = (kp, kd, dof=None))]
@@ -109,7 +89,7 @@ pub fn pd(
     kd: &Bound<'_, PyAny>,
     dof: Option<usize>,
 ) -> PyResult<PyController> {
-    let n = dof_of(kp, dof)?;
+    let n = gain_count(kp, dof)?;
     let c = ctl::Pd::new(&gains(kp, "kp", n)?, &gains(kd, "kd", n)?).py_err()?;
     Ok(PyController::wrap(c, n, "PD"))
 }
@@ -123,7 +103,7 @@ pub fn pid(
     kd: &Bound<'_, PyAny>,
     dof: Option<usize>,
 ) -> PyResult<PyController> {
-    let n = dof_of(kp, dof)?;
+    let n = gain_count(kp, dof)?;
     let c = ctl::Pid::new(
         &gains(kp, "kp", n)?,
         &gains(ki, "ki", n)?,

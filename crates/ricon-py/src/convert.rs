@@ -427,3 +427,136 @@ pub fn vec_array<T: numpy::Element>(
         .into_any()
         .unbind())
 }
+
+/// The shape of a result per time: `item` for one time `t`, (K, …item) for a (K,) vector.
+pub fn per_time(t: &PyReadonlyArrayDyn<'_, f64>, item: &[usize]) -> PyResult<Vec<usize>> {
+    match t.shape() {
+        [] => Ok(item.to_vec()),
+        [k] => Ok([&[*k], item].concat()),
+        other => Err(raise(
+            "ShapeError",
+            format!("t: expected a time or a (K,) vector of times, got shape {other:?}"),
+        )),
+    }
+}
+
+/// All the values of an array argument, row-major, whatever its shape (the core checks it).
+pub fn values(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    Ok(input(obj, name)?.as_slice()?.to_vec())
+}
+
+/// A (n,) vector, or zeros when absent (end rates default to rest).
+pub fn vector_or_zeros(obj: Option<&Bound<'_, PyAny>>, name: &str, n: usize) -> PyResult<Vec<f64>> {
+    match obj {
+        None => Ok(vec![0.0; n]),
+        Some(o) => vector(o, name),
+    }
+}
+
+/// Via points (m, n), or (m,) for one joint, as (row-major values, n).
+pub fn points(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<f64>, usize)> {
+    let a = input(obj, name)?;
+    match a.shape() {
+        [_, n] => Ok((a.as_slice()?.to_vec(), *n)),
+        [_] => Ok((a.as_slice()?.to_vec(), 1)),
+        other => Err(raise(
+            "ShapeError",
+            format!("{name}: expected (m, n) via points, got shape {other:?}"),
+        )),
+    }
+}
+
+/// (m, 4, 4) matrices (validated as transforms by the core).
+pub fn transforms(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<Matrix4<f64>>> {
+    let a = input(obj, name)?;
+    match a.shape() {
+        [_, 4, 4] => Ok(a.as_slice()?.chunks(16).map(get4).collect()),
+        other => Err(raise(
+            "ShapeError",
+            format!("{name}: expected (m, 4, 4) transforms, got shape {other:?}"),
+        )),
+    }
+}
+
+/// Matrices as one array of shape `dims` (…, 4, 4).
+pub fn transforms_array(py: Python<'_>, m: &[Matrix4<f64>], dims: &[usize]) -> PyResult<Py<PyAny>> {
+    let mut flat = vec![0.0; 16 * m.len()];
+    for (t, o) in m.iter().zip(flat.chunks_mut(16)) {
+        crate::transforms::put4(t, o);
+    }
+    vec_array(py, flat, dims)
+}
+
+/// An arm reference given as arrays: a set-point (n,), or (q, q̇, q̈) rows (K, n).
+pub enum ReferenceArrays {
+    Setpoint(Vec<f64>),
+    /// q, q̇ and q̈, the rates not given being zero.
+    Rows([Vec<f64>; 3]),
+}
+
+/// `r` as a set-point (n,), or as q, (q,), (q, qd) or (q, qd, qdd) of equal shapes (K, n).
+pub fn reference_arrays(r: &Bound<'_, PyAny>, n: usize) -> PyResult<ReferenceArrays> {
+    let parts: Vec<Bound<'_, PyAny>> = if let Ok(t) = r.cast::<pyo3::types::PyTuple>() {
+        t.iter().collect()
+    } else if let Ok(l) = r.cast::<pyo3::types::PyList>() {
+        l.iter().collect()
+    } else {
+        vec![r.clone()]
+    };
+    if parts.is_empty() || parts.len() > 3 {
+        return Err(raise(
+            "ArgumentError",
+            format!(
+                "reference: expected q, (q,), (q, qd) or (q, qd, qdd), got {} parts",
+                parts.len()
+            ),
+        ));
+    }
+    let first = input(&parts[0], "reference")?;
+    if first.shape() == [n] {
+        return Ok(ReferenceArrays::Setpoint(first.as_slice()?.to_vec()));
+    }
+    let shape = first.shape().to_vec();
+    if shape.len() != 2 || shape[1] != n {
+        return Err(raise(
+            "ShapeError",
+            format!("reference: expected shape ({n},) or (K, {n}), got {shape:?}"),
+        ));
+    }
+    let zeros = vec![0.0; shape[0] * n];
+    let mut rows = [first.as_slice()?.to_vec(), zeros.clone(), zeros];
+    for (k, part) in parts.iter().enumerate().skip(1) {
+        let a = input(part, ["reference q", "reference qd", "reference qdd"][k])?;
+        if a.shape() != shape.as_slice() {
+            return Err(raise(
+                "ShapeError",
+                format!(
+                    "reference part {k}: expected shape {shape:?}, got {:?}",
+                    a.shape()
+                ),
+            ));
+        }
+        rows[k] = a.as_slice()?.to_vec();
+    }
+    Ok(ReferenceArrays::Rows(rows))
+}
+
+/// Per-joint gains (n,), or one number for every joint.
+pub fn gains(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>> {
+    if let Ok(g) = obj.extract::<f64>() {
+        return Ok(vec![g; n]);
+    }
+    small_vector(obj, name, n)
+}
+
+/// The joint count of a controller: `dof` when given, else the length of the gains `kp`.
+pub fn gain_count(kp: &Bound<'_, PyAny>, dof: Option<usize>) -> PyResult<usize> {
+    match (dof, kp.extract::<f64>().is_ok()) {
+        (Some(n), _) => Ok(n),
+        (None, false) => Ok(input(kp, "kp")?.len()),
+        (None, true) => Err(raise(
+            "ArgumentError",
+            "dof: give the number of joints when the gains are scalars".into(),
+        )),
+    }
+}

@@ -1,17 +1,16 @@
 //! `ricon.sim`: closed-loop simulation with the whole loop in Rust.
 
-use numpy::{PyArray1, PyUntypedArrayMethods};
+use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PyTuple};
 use ricon::control::{ArmController, Setpoint};
-use ricon::sim::{self, Integrator, SimOptions};
+use ricon::sim::{self, Integrator, Reference, SimOptions};
 
 use crate::arm::PyArmModel;
 use crate::control::PyController;
-use crate::convert::{input, vec_array};
+use crate::convert::{reference_arrays, values, vec_array, ReferenceArrays};
 use crate::errors::{raise, IntoPy};
 use crate::learning::PyCmacController;
-use crate::trajectory::{self, PyTrajectory};
+use crate::trajectory::PyTrajectory;
 
 /// Samples of a simulation, one per control step: t (K,), and q, qd, qdd, tau, error (q_d − q)
 /// of shape (K, n); energy (K,) is T + V of the rigid arm. With dense output, t_dense (K·s,),
@@ -78,76 +77,16 @@ pub(crate) fn reference_rows(
     dt: f64,
     t_end: Option<f64>,
 ) -> PyResult<[Vec<f64>; 3]> {
-    if let Ok(traj) = r.cast::<PyTrajectory>() {
-        let traj = &traj.get().inner;
-        if traj.dof() != n {
-            return Err(raise(
-                "ShapeError",
-                format!(
-                    "reference: a trajectory of {} joints for a robot of {n}",
-                    traj.dof()
-                ),
-            ));
-        }
-        return trajectory::reference(traj, dt, t_end);
-    }
-    let parts: Vec<Bound<'_, PyAny>> = if let Ok(t) = r.cast::<PyTuple>() {
-        t.iter().collect()
-    } else if let Ok(l) = r.cast::<PyList>() {
-        l.iter().collect()
+    let reference = if let Ok(traj) = r.cast::<PyTrajectory>() {
+        Reference::sample(&traj.get().inner, n, dt, t_end)
     } else {
-        vec![r.clone()]
-    };
-    if parts.is_empty() || parts.len() > 3 {
-        return Err(raise(
-            "ArgumentError",
-            format!(
-                "reference: expected q, (q,), (q, qd) or (q, qd, qdd), got {} parts",
-                parts.len()
-            ),
-        ));
-    }
-    let first = input(&parts[0], "reference")?;
-    if first.shape() == [n] {
-        let Some(t_end) = t_end.filter(|t| t.is_finite() && *t > 0.0) else {
-            return Err(raise(
-                "ArgumentError",
-                "t_end: a set-point reference needs a finite duration t_end > 0 s".into(),
-            ));
-        };
-        let steps = (t_end / dt).round().max(1.0) as usize;
-        let q: Vec<f64> = (0..steps)
-            .flat_map(|_| first.as_slice().unwrap_or(&[]).to_vec())
-            .collect();
-        let zeros = vec![0.0; steps * n];
-        return Ok([q, zeros.clone(), zeros]);
-    }
-    let shape = first.shape().to_vec();
-    if shape.len() != 2 || shape[1] != n {
-        return Err(raise(
-            "ShapeError",
-            format!("reference: expected shape ({n},) or (K, {n}), got {shape:?}"),
-        ));
-    }
-    let mut out = [
-        first.as_slice()?.to_vec(),
-        vec![0.0; shape[0] * n],
-        vec![0.0; shape[0] * n],
-    ];
-    for (k, part) in parts.iter().enumerate().skip(1) {
-        let a = input(part, ["reference q", "reference qd", "reference qdd"][k])?;
-        if a.shape() != shape.as_slice() {
-            return Err(raise(
-                "ShapeError",
-                format!(
-                    "reference part {k}: expected shape {shape:?}, got {:?}",
-                    a.shape()
-                ),
-            ));
+        match reference_arrays(r, n)? {
+            ReferenceArrays::Setpoint(q) => Reference::hold(&q, dt, t_end),
+            ReferenceArrays::Rows([q, qd, qdd]) => Reference::new(q, qd, qdd, n),
         }
-        out[k] = a.as_slice()?.to_vec();
-    }
-    Ok(out)
+    };
+    let Reference { q, qd, qdd } = reference.py_err()?;
+    Ok([q, qd, qdd])
 }
 
 /// Simulate `robot` under `controller` (a ricon.control controller, run entirely in Rust, or a
@@ -178,12 +117,6 @@ pub fn simulate(
 ) -> PyResult<PySimResult> {
     let model = &robot.model;
     let n = model.dof();
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(raise(
-            "ArgumentError",
-            format!("dt: expected a finite time step > 0 s, got {dt}"),
-        ));
-    }
     let integrator = match method {
         "rk4" => Integrator::Rk4,
         "euler" => Integrator::SemiImplicitEuler,
@@ -197,19 +130,11 @@ pub fn simulate(
         }
     };
     let [q_ref, qd_ref, qdd_ref] = reference_rows(reference, n, dt, t_end)?;
-    let start =
-        |obj: Option<&Bound<'_, PyAny>>, name: &str, default: &[f64]| -> PyResult<Vec<f64>> {
-            match obj {
-                None => Ok(default.to_vec()),
-                Some(o) => Ok(input(o, name)?.as_slice()?.to_vec()),
-            }
-        };
-    let q0 = start(q0, "q0", &q_ref[..n])?;
-    let qd0 = start(qd0, "qd0", &qd_ref[..n])?;
-    let torque_limit = match torque_limit {
-        None => None,
-        Some(l) => Some(input(l, "torque_limit")?.as_slice()?.to_vec()),
-    };
+    let q0 = q0.map_or(Ok(q_ref[..n].to_vec()), |o| values(o, "q0"))?;
+    let qd0 = qd0.map_or(Ok(qd_ref[..n].to_vec()), |o| values(o, "qd0"))?;
+    let torque_limit = torque_limit
+        .map(|l| values(l, "torque_limit"))
+        .transpose()?;
     let options = SimOptions {
         dt,
         integrator,

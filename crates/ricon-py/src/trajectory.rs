@@ -1,21 +1,22 @@
 //! `ricon.trajectory`: joint-space trajectories (thin wrappers over `ricon::trajectory`).
 
 use nalgebra::Matrix4;
-use numpy::{PyArray1, PyUntypedArrayMethods};
+use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use ricon::arm::ik::{Config, IkOptions, Puma560Ik};
-use ricon::arm::{ArmData, ArmModel};
-use ricon::spatial::Pose;
+use ricon::arm::ik::Config;
+use ricon::arm::ArmData;
 use ricon::trajectory::{
-    self as core, CartesianPath, Coordination, EndRates, Limits, Orientation, Program, SplineEnds,
-    Target, TaylorOptions, Timing, Trajectory,
+    self as core, sample_times, CartesianPath, ClosedForm, Coordination, EndRates, Limits,
+    Orientation, Program, SplineEnds, Target, TaylorOptions, Timing, Trajectory,
 };
 
 use crate::arm::PyArmModel;
-use crate::convert::{input, matrix4, output, vec_array, vector, writable};
+use crate::convert::{
+    input, matrix4, output, per_time, points, transforms, transforms_array, vec_array, vector,
+    vector_or_zeros, writable,
+};
 use crate::errors::{raise, IntoPy};
-use crate::transforms::{get4, put4};
 
 /// A joint trajectory: piecewise polynomials over breakpoints in seconds, evaluated at any time or
 /// array of times. Before its start and after its end it holds its end positions at rest.
@@ -33,18 +34,8 @@ impl PyTrajectory {
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let py = t.py();
-        let n = self.inner.dof();
         let times = input(t, "t")?;
-        let dims: Vec<usize> = match times.shape() {
-            [] => vec![n],
-            [k] => vec![*k, n],
-            other => {
-                return Err(raise(
-                    "ShapeError",
-                    format!("t: expected a time or a (K,) vector of times, got shape {other:?}"),
-                ))
-            }
-        };
+        let dims = per_time(&times, &[self.inner.dof()])?;
         let ts = times.as_slice()?;
         let result = output(py, out, &dims)?;
         {
@@ -95,7 +86,8 @@ impl PyTrajectory {
 
     /// The time vector start, start + dt, … up to the end (included when it falls on the grid).
     fn times<'py>(&self, py: Python<'py>, dt: f64) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        time_grid(py, self.inner.start(), self.inner.duration(), dt)
+        let t = sample_times(self.inner.start(), self.inner.duration(), dt, 1).py_err()?;
+        Ok(PyArray1::from_vec(py, t))
     }
 
     /// This trajectory followed by `next`, which is moved in time to start at this one's end;
@@ -108,12 +100,7 @@ impl PyTrajectory {
 
     /// The same motion starting at `t0`.
     fn shifted(&self, t0: f64) -> PyResult<PyTrajectory> {
-        if !t0.is_finite() {
-            return Err(raise(
-                "NonFiniteError",
-                format!("t0: is {t0}; expected a finite time"),
-            ));
-        }
+        ricon::error::check_finite("t0", &[t0]).py_err()?;
         Ok(PyTrajectory {
             inner: self.inner.shifted(t0),
         })
@@ -165,64 +152,6 @@ impl PyTrajectory {
             self.inner.duration(),
             self.inner.start()
         )
-    }
-}
-
-/// The times start, start + dt, … within `duration` seconds of the start.
-fn time_grid<'py>(
-    py: Python<'py>,
-    start: f64,
-    duration: f64,
-    dt: f64,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let k = grid_len(duration, dt)?;
-    Ok(PyArray1::from_iter(
-        py,
-        (0..k).map(|i| start + i as f64 * dt),
-    ))
-}
-
-/// The most samples a time grid may have (a guard against a mistyped dt).
-const MAX_SAMPLES: f64 = 1e9;
-
-/// Samples on the grid start + k·dt within a span of `duration` seconds.
-pub fn grid_len(duration: f64, dt: f64) -> PyResult<usize> {
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(raise(
-            "ArgumentError",
-            format!("dt: expected a finite time step > 0 s, got {dt}"),
-        ));
-    }
-    let k = (duration / dt + 1e-9).floor() + 1.0;
-    if k.is_nan() || k > MAX_SAMPLES {
-        return Err(raise(
-            "ArgumentError",
-            format!(
-                "dt: {dt} s over {duration} s gives {k} samples; at most {MAX_SAMPLES} are made"
-            ),
-        ));
-    }
-    Ok(k as usize)
-}
-
-/// A (n,) vector, or zeros when absent.
-fn rates(obj: Option<&Bound<'_, PyAny>>, name: &str, n: usize) -> PyResult<Vec<f64>> {
-    match obj {
-        None => Ok(vec![0.0; n]),
-        Some(o) => vector(o, name),
-    }
-}
-
-/// An (m, n) array of via points as (flat rows, n).
-fn points(obj: &Bound<'_, PyAny>) -> PyResult<(Vec<f64>, usize)> {
-    let a = input(obj, "points")?;
-    match a.shape() {
-        [_, n] => Ok((a.as_slice()?.to_vec(), *n)),
-        [_] => Ok((a.as_slice()?.to_vec(), 1)),
-        other => Err(raise(
-            "ShapeError",
-            format!("points: expected (m, n) via points, got shape {other:?}"),
-        )),
     }
 }
 
@@ -280,7 +209,7 @@ fn segment(
     let n = a.len();
     let names = ["qd0", "qd1", "qdd0", "qdd1"];
     let r = (0..4)
-        .map(|i| rates(rates_in[i], names[i], n))
+        .map(|i| vector_or_zeros(rates_in[i], names[i], n))
         .collect::<PyResult<Vec<_>>>()?;
     let start = core::Boundary {
         q: &a,
@@ -349,14 +278,14 @@ fn pick_and_place(
     ends: [Option<&Bound<'_, PyAny>>; 4],
     t0: f64,
 ) -> PyResult<PyTrajectory> {
-    let (p, n) = points(pts)?;
+    let (p, n) = points(pts, "points")?;
     let d = vector(durations, "durations")?;
     let [qd0, qdd0, qd1, qdd1] = ends;
     let ends = EndRates {
-        qd0: rates(qd0, "qd0", n)?,
-        qdd0: rates(qdd0, "qdd0", n)?,
-        qd1: rates(qd1, "qd1", n)?,
-        qdd1: rates(qdd1, "qdd1", n)?,
+        qd0: vector_or_zeros(qd0, "qd0", n)?,
+        qdd0: vector_or_zeros(qdd0, "qdd0", n)?,
+        qd1: vector_or_zeros(qd1, "qd1", n)?,
+        qdd1: vector_or_zeros(qdd1, "qdd1", n)?,
     };
     wrap(scheme(&p, n, &d, &ends, t0))
 }
@@ -407,12 +336,12 @@ pub fn cubic_spline(
     qd0: Option<&Bound<'_, PyAny>>,
     qd1: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyTrajectory> {
-    let (p, n) = self::points(points)?;
+    let (p, n) = self::points(points, "points")?;
     let t = vector(times, "times")?;
     let ends = match ends {
         "clamped" => SplineEnds::Clamped {
-            qd0: rates(qd0, "qd0", n)?,
-            qd1: rates(qd1, "qd1", n)?,
+            qd0: vector_or_zeros(qd0, "qd0", n)?,
+            qd1: vector_or_zeros(qd1, "qd1", n)?,
         },
         "natural" if qd0.is_none() && qd1.is_none() => SplineEnds::Natural,
         "natural" => {
@@ -473,7 +402,7 @@ pub fn schedule(
     j_max: Option<&Bound<'_, PyAny>>,
     t0: f64,
 ) -> PyResult<PySchedule> {
-    let (p, n) = self::points(points)?;
+    let (p, n) = self::points(points, "points")?;
     let (v, a) = (vector(v_max, "v_max")?, vector(a_max, "a_max")?);
     let j = j_max.map(|j| vector(j, "j_max")).transpose()?;
     let limits = Limits {
@@ -530,18 +459,6 @@ fn orientation(name: &str) -> PyResult<Orientation> {
     }
 }
 
-/// (m, 4, 4) transforms as matrices.
-fn transforms(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<Matrix4<f64>>> {
-    let a = input(obj, name)?;
-    match a.shape() {
-        [_, 4, 4] => Ok(a.as_slice()?.chunks(16).map(get4).collect()),
-        other => Err(raise(
-            "ShapeError",
-            format!("{name}: expected (m, 4, 4) transforms, got shape {other:?}"),
-        )),
-    }
-}
-
 #[pymethods]
 impl PyCartesianPath {
     #[new]
@@ -574,29 +491,17 @@ impl PyCartesianPath {
     fn pose<'py>(&self, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let py = t.py();
         let times = input(t, "t")?;
-        let dims: Vec<usize> = match times.shape() {
-            [] => vec![4, 4],
-            [k] => vec![*k, 4, 4],
-            other => {
-                return Err(raise(
-                    "ShapeError",
-                    format!("t: expected a time or a (K,) vector of times, got shape {other:?}"),
-                ))
-            }
-        };
+        let dims = per_time(&times, &[4, 4])?;
         let ts = times.as_slice()?.to_vec();
         let mut poses = vec![Matrix4::zeros(); ts.len()];
         py.detach(|| self.inner.sample(&ts, &mut poses)).py_err()?;
-        let mut flat = vec![0.0; 16 * ts.len()];
-        for (p, o) in poses.iter().zip(flat.chunks_mut(16)) {
-            put4(p, o);
-        }
-        Ok(vec_array(py, flat, &dims)?.into_bound(py))
+        Ok(transforms_array(py, &poses, &dims)?.into_bound(py))
     }
 
     /// The time vector start, start + dt, … up to the end.
     fn times<'py>(&self, py: Python<'py>, dt: f64) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        time_grid(py, self.inner.start(), self.inner.duration(), dt)
+        let t = sample_times(self.inner.start(), self.inner.duration(), dt, 1).py_err()?;
+        Ok(PyArray1::from_vec(py, t))
     }
 
     #[getter]
@@ -673,7 +578,7 @@ pub fn taylor(
     };
     let model = &robot.model;
     let mut data = ArmData::new(model);
-    let mut solve = branch_ik(ik, config);
+    let mut solve = ClosedForm { ik, config };
     let path = py
         .detach(|| core::taylor(model, &mut data, &a, &b, &options, &mut solve))
         .py_err()?;
@@ -719,29 +624,9 @@ fn modes(
     dwell: f64,
     mode: Coordination,
 ) -> PyResult<PyTrajectory> {
-    let (p, n) = self::points(points)?;
+    let (p, n) = self::points(points, "points")?;
     let (v, a) = (vector(v_max, "v_max")?, vector(a_max, "a_max")?);
     wrap(core::point_to_point(&p, n, &v, &a, mode, dwell))
-}
-
-/// The closed-form branch `config` of `robot` as the solver of Cartesian moves.
-fn branch_ik<'a>(
-    ik: &'a Puma560Ik,
-    config: Config,
-) -> impl FnMut(&ArmModel, &mut ArmData, &Pose, &[f64]) -> ricon::Result<Vec<f64>> + 'a {
-    move |model, data, pose, near| {
-        let o = IkOptions {
-            theta4_ref: near[3],
-            ..Default::default()
-        };
-        let s = ik.solve(model, data, &pose.to_homogeneous(), config, &o)?;
-        match s.failure {
-            None => Ok(s.q.to_vec()),
-            Some(f) => Err(ricon::Error::Unreachable {
-                reason: f.to_string(),
-            }),
-        }
-    }
 }
 
 /// CTP from joint values `q0` through the poses (m, 4, 4), one straight line (rest to rest) per
@@ -765,37 +650,17 @@ pub fn ctp(
         transforms(poses, "poses")?,
         vector(durations, "durations")?,
     );
-    if d.len() != goals.len() {
-        return Err(raise(
-            "ShapeError",
-            format!(
-                "durations: expected ({},), one per pose, got ({},)",
-                goals.len(),
-                d.len()
-            ),
-        ));
-    }
-    ricon::error::check_vector("q0", &q0, robot.model.dof()).py_err()?;
     let model = &robot.model;
     let mut data = ArmData::new(model);
-    let mut solve = branch_ik(ik, config);
-    let run = || -> ricon::Result<Trajectory> {
-        let mut traj = Trajectory::constant(&q0, 0.0, 0.0)?;
-        for (goal, &t) in goals.iter().zip(&d) {
-            let q = traj.at(traj.end(), 0);
-            let mv = core::controlled_path(model, &mut data, &q, goal, t, dt, &mut solve)?;
-            traj = traj.concatenate(&mv)?;
-        }
-        Ok(traj)
-    };
-    wrap(py.detach(run))
+    let mut solve = ClosedForm { ik, config };
+    wrap(py.detach(|| core::ctp(model, &mut data, &q0, &goals, &d, dt, &mut solve)))
 }
 
 /// CP: replay of a recorded path, the natural cubic spline through `samples` (K, n) at `times`
 /// (K,), starting at t = 0; sample it at any rate.
 #[pyfunction]
 pub fn cp(times: &Bound<'_, PyAny>, samples: &Bound<'_, PyAny>) -> PyResult<PyTrajectory> {
-    let (s, n) = points(samples)?;
+    let (s, n) = points(samples, "points")?;
     wrap(core::continuous_path(&vector(times, "times")?, &s, n))
 }
 
@@ -829,13 +694,10 @@ impl PyProgram {
     /// Play the program on `robot` (Cartesian points by its closed-form inverse kinematics) into
     /// one joint trajectory from t = 0.
     fn play(&self, py: Python<'_>, robot: &PyArmModel) -> PyResult<PyTrajectory> {
-        let ik = robot.closed_form()?;
+        let mut ik = robot.closed_form()?;
         let model = &robot.model;
         let mut data = ArmData::new(model);
-        let mut solve = |m: &ArmModel, d: &mut ArmData, pose: &Pose, config: &str, near: &[f64]| {
-            branch_ik(ik, Config::parse(config)?)(m, d, pose, near)
-        };
-        wrap(py.detach(|| self.inner.play(model, &mut data, &mut solve)))
+        wrap(py.detach(|| self.inner.play(model, &mut data, &mut ik)))
     }
 
     #[getter]
@@ -861,10 +723,8 @@ impl PyProgram {
                     }
                     Target::Pose { pose, config } => {
                         d.set_item("kind", "pose")?;
-                        let mut flat = vec![0.0; 16];
-                        put4(pose, &mut flat);
-                        d.set_item("pose", vec_array(py, flat, &[4, 4])?)?;
-                        d.set_item("config", config)?;
+                        d.set_item("pose", transforms_array(py, &[*pose], &[4, 4])?)?;
+                        d.set_item("config", config.label())?;
                     }
                     Target::Recording { times, joints } => {
                         d.set_item("kind", "recording")?;
@@ -892,28 +752,6 @@ impl PyProgram {
             self.inner.source
         )
     }
-}
-
-/// Reference rows (q, q̇, q̈) for the simulator: the trajectory sampled every `dt` from its
-/// start, for `t_end` seconds when given (holding its end), else over its duration.
-pub fn reference(traj: &Trajectory, dt: f64, t_end: Option<f64>) -> PyResult<[Vec<f64>; 3]> {
-    let span = match t_end {
-        Some(t) if t.is_finite() && t > 0.0 => t,
-        Some(t) => {
-            return Err(raise(
-                "ArgumentError",
-                format!("t_end: expected a finite duration > 0 s, got {t}"),
-            ))
-        }
-        None => traj.duration(),
-    };
-    let k = grid_len(span, dt)?;
-    let times: Vec<f64> = (0..k).map(|i| traj.start() + i as f64 * dt).collect();
-    let mut out = [0, 1, 2].map(|_| vec![0.0; k * traj.dof()]);
-    for (order, rows) in out.iter_mut().enumerate() {
-        traj.sample(&times, order, rows).py_err()?;
-    }
-    Ok(out)
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

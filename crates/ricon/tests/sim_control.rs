@@ -400,3 +400,53 @@ fn dormand_prince_dense_output_matches_a_fine_fixed_step_run() {
     )
     .is_err());
 }
+
+#[test]
+fn references_follow_the_one_sampling_rule() {
+    use ricon::sim::Reference;
+    use ricon::trajectory::lspb;
+    let q = [0.1, 0.2];
+    // One second at 1 ms: 1001 samples, t = 0 … 1 s, from a set-point or a trajectory alike.
+    let held = Reference::hold(&q, 1e-3, Some(1.0)).unwrap();
+    assert_eq!(held.steps(2), 1001);
+    assert_eq!(&held.q[2000..], &q);
+    assert!(held.qd.iter().chain(&held.qdd).all(|&v| v == 0.0));
+    let traj = lspb(&[0.0, 0.0], &q, 1.0, None, 0.0).unwrap();
+    let sampled = Reference::sample(&traj, 2, 1e-3, None).unwrap();
+    assert_eq!(sampled.steps(2), 1001);
+    assert_eq!(&sampled.q[2000..], &traj.at(1.0, 0)[..]);
+    assert_eq!(
+        Reference::sample(&traj, 2, 1e-3, Some(1.5))
+            .unwrap()
+            .steps(2),
+        1501
+    );
+    // A span just off the grid rounds down; within 1e-9 of it, it counts.
+    assert_eq!(Reference::hold(&q, 0.1, Some(0.35)).unwrap().steps(2), 4);
+    assert_eq!(
+        Reference::hold(&q, 0.1, Some(0.3 - 1e-12))
+            .unwrap()
+            .steps(2),
+        4
+    );
+    let arg = |e: Error| match e {
+        Error::InvalidArgument { arg, .. } => arg,
+        other => panic!("{other}"),
+    };
+    assert_eq!(arg(Reference::hold(&q, 0.0, Some(1.0)).unwrap_err()), "dt");
+    assert_eq!(arg(Reference::hold(&q, 1e-3, None).unwrap_err()), "t_end");
+    assert_eq!(
+        arg(Reference::sample(&traj, 2, 1e-3, Some(-1.0)).unwrap_err()),
+        "t_end"
+    );
+    // Too many samples are refused before anything is allocated, with the size they would need.
+    let err = Reference::hold(&q, 1e-9, Some(1e3)).unwrap_err();
+    assert!(
+        err.to_string().contains("samples") && err.to_string().contains("bytes"),
+        "{err}"
+    );
+    assert!(matches!(
+        Reference::sample(&traj, 6, 1e-3, None),
+        Err(Error::Shape { .. })
+    ));
+}

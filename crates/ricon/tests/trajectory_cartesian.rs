@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{Matrix4, Vector3};
 use rand::Rng;
-use ricon::arm::ik::{pose_error, Config, IkOptions, Puma560Ik};
+use ricon::arm::ik::{pose_error, Config, Puma560Ik};
 use ricon::arm::{forward_kinematics, models::puma560, ArmData};
 use ricon::spatial::{homogeneous, pose_from_matrix, rpy, trans, Pose};
 use ricon::trajectory::*;
@@ -108,6 +108,14 @@ fn paths_are_continuous_through_transitions_and_exact_outside_them() {
 }
 
 /// A PUMA straight line of `length` in a random direction from a random reachable pose.
+/// The closed-form branch "lun" as the solver of the line.
+fn puma_ik(ik: &Puma560Ik) -> ClosedForm<'_> {
+    ClosedForm {
+        ik,
+        config: Config::parse("lun").unwrap(),
+    }
+}
+
 fn puma_line(rng: &mut impl Rng, length: f64) -> (Matrix4<f64>, Matrix4<f64>) {
     let model = puma560();
     let mut data = ArmData::new(&model);
@@ -130,28 +138,10 @@ fn puma_line(rng: &mut impl Rng, length: f64) -> (Matrix4<f64>, Matrix4<f64>) {
     (a, b)
 }
 
-fn puma_ik(
-    config: Config,
-) -> impl FnMut(&ricon::arm::ArmModel, &mut ArmData, &Pose, &[f64]) -> ricon::Result<Vec<f64>> {
-    let ik = Puma560Ik::new(&puma560()).unwrap();
-    move |model, data, pose, near| {
-        let options = IkOptions {
-            theta4_ref: near[3],
-            ..Default::default()
-        };
-        let s = ik.solve(model, data, &pose.to_homogeneous(), config, &options)?;
-        match s.failure {
-            None => Ok(s.q.to_vec()),
-            Some(f) => Err(Error::Unreachable {
-                reason: f.to_string(),
-            }),
-        }
-    }
-}
-
 #[test]
 fn taylor_paths_stay_within_delta_of_the_line() {
     let model = puma560();
+    let ik = Puma560Ik::new(&model).unwrap();
     let mut data = ArmData::new(&model);
     let mut rng = common::rng(8);
     let mut cases = 0;
@@ -165,8 +155,7 @@ fn taylor_paths_stay_within_delta_of_the_line() {
             orientation: Orientation::Drive,
             max_knots: 10_000,
         };
-        let config = Config::parse("lun").unwrap();
-        let Ok(path) = taylor(&model, &mut data, &a, &b, &options, &mut puma_ik(config)) else {
+        let Ok(path) = taylor(&model, &mut data, &a, &b, &options, &mut puma_ik(&ik)) else {
             continue; // the random line left the workspace of the branch
         };
         cases += 1;
@@ -211,6 +200,7 @@ fn taylor_paths_stay_within_delta_of_the_line() {
 #[test]
 fn taylor_reports_where_the_line_leaves_the_workspace() {
     let model = puma560();
+    let ik = Puma560Ik::new(&model).unwrap();
     let mut data = ArmData::new(&model);
     let a = forward_kinematics(&model, &mut data, &[0.0, -0.5, 0.3, 0.0, 0.5, 0.0]).unwrap();
     let b = trans(3.0, 0.0, 0.0) * a;
@@ -220,15 +210,7 @@ fn taylor_reports_where_the_line_leaves_the_workspace() {
         orientation: Orientation::Drive,
         max_knots: 10_000,
     };
-    let err = taylor(
-        &model,
-        &mut data,
-        &a,
-        &b,
-        &options,
-        &mut puma_ik(Config::parse("lun").unwrap()),
-    )
-    .unwrap_err();
+    let err = taylor(&model, &mut data, &a, &b, &options, &mut puma_ik(&ik)).unwrap_err();
     assert!(
         matches!(err, Error::Unreachable { .. }) && err.to_string().contains("r ="),
         "{err}"
@@ -237,13 +219,5 @@ fn taylor_reports_where_the_line_leaves_the_workspace() {
         delta: 0.0,
         ..options
     };
-    assert!(taylor(
-        &model,
-        &mut data,
-        &a,
-        &a,
-        &bad,
-        &mut puma_ik(Config::parse("lun").unwrap())
-    )
-    .is_err());
+    assert!(taylor(&model, &mut data, &a, &a, &bad, &mut puma_ik(&ik)).is_err());
 }

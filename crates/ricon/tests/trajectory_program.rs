@@ -2,35 +2,15 @@
 //! through every taught point at rest, on straight lines for CTP moves.
 
 use nalgebra::Matrix4;
-use ricon::arm::ik::{Config, IkOptions, Puma560Ik};
-use ricon::arm::{forward_kinematics, models::puma560, ArmData, ArmModel};
-use ricon::spatial::Pose;
+use ricon::arm::ik::Puma560Ik;
+use ricon::arm::{forward_kinematics, models::puma560, ArmData};
 use ricon::trajectory::{point_to_point, Coordination, Program, Target};
 use ricon::Error;
 
 const EXAMPLE: &str = include_str!("../../../examples/programs/pick_and_place.toml");
 
-fn ik() -> impl FnMut(&ArmModel, &mut ArmData, &Pose, &str, &[f64]) -> ricon::Result<Vec<f64>> {
-    let solver = Puma560Ik::new(&puma560()).unwrap();
-    move |model, data, pose, config, near| {
-        let options = IkOptions {
-            theta4_ref: near[3],
-            ..Default::default()
-        };
-        let s = solver.solve(
-            model,
-            data,
-            &pose.to_homogeneous(),
-            Config::parse(config)?,
-            &options,
-        )?;
-        match s.failure {
-            None => Ok(s.q.to_vec()),
-            Some(f) => Err(Error::Unreachable {
-                reason: f.to_string(),
-            }),
-        }
-    }
+fn ik() -> Puma560Ik {
+    Puma560Ik::new(&puma560()).unwrap()
 }
 
 #[test]
@@ -38,7 +18,7 @@ fn the_example_program_plays_through_every_point_at_rest() {
     let program = Program::parse(EXAMPLE, "pick_and_place.toml").unwrap();
     let model = puma560();
     let mut data = ArmData::new(&model);
-    let traj = program.play(&model, &mut data, &mut ik()).unwrap();
+    let traj = program.play(&model, &mut data, &mut &ik()).unwrap();
     // Find the instants at which the trajectory is at each Cartesian point.
     let times: Vec<f64> = (0..=20_000)
         .map(|i| traj.duration() * i as f64 / 20_000.0)
@@ -78,7 +58,7 @@ fn ctp_moves_keep_the_tool_on_the_straight_line() {
     let program = Program::parse(EXAMPLE, "p").unwrap();
     let model = puma560();
     let mut data = ArmData::new(&model);
-    let traj = program.play(&model, &mut data, &mut ik()).unwrap();
+    let traj = program.play(&model, &mut data, &mut &ik()).unwrap();
     // The "grasp" move: straight down from "above part" to "grasp".
     let poses: Vec<Matrix4<f64>> = [1, 2]
         .map(|i| match &program.points[i].target {
@@ -158,6 +138,11 @@ fn every_malformed_entry_names_its_line_and_field() {
         ("[[point]]\nmode = \"cp\"\njoints = [1.0]\n", 6, "recording"),
         ("[[point]]\nmode = \"ctp\"\njoints = [1.0]\n", 6, "speed"),
         (
+            "[[point]]\nposition = [0.1, 0.2, 0.3]\nrpy_deg = [0, 0, 0]\nconfig = \"lux\"\n",
+            9,
+            "config: expected three letters",
+        ),
+        (
             "[[point]]\nmode = \"cp\"\nrecording = { times = [0.0], joints = [[0.0]] }\n",
             8,
             "2 times",
@@ -189,7 +174,7 @@ fn playback_errors_name_the_point() {
                 position = [3.0, 0.0, 0.0]\nrpy_deg = [0, 0, 0]\nduration = 1.0\n";
     let err = Program::parse(text, "far.toml")
         .unwrap()
-        .play(&model, &mut data, &mut ik())
+        .play(&model, &mut data, &mut &ik())
         .unwrap_err();
     let msg = err.to_string();
     assert!(
@@ -199,7 +184,7 @@ fn playback_errors_name_the_point() {
     let text = "[[point]]\njoints = [0, 0]\n[[point]]\njoints = [0, 1]\nduration = 1.0\n";
     let err = Program::parse(text, "short.toml")
         .unwrap()
-        .play(&model, &mut data, &mut ik())
+        .play(&model, &mut data, &mut &ik())
         .unwrap_err();
     assert!(
         err.to_string().contains("2 values for an arm of 6 joints"),
@@ -218,4 +203,65 @@ fn race_and_proportional_moves_over_taught_points() {
         assert_eq!(t.at(1.6, 0), vec![1.0, -0.5]);
         assert_eq!(t.at(1.6, 1), vec![0.0, 0.0]);
     }
+}
+
+#[test]
+fn ctp_chains_lines_and_a_program_builds_its_moves_the_same_way() {
+    use ricon::arm::ik::Config;
+    use ricon::trajectory::{controlled_path, ctp, BranchIk, ClosedForm};
+    let model = puma560();
+    let mut data = ArmData::new(&model);
+    let solver = ik();
+    let t0 = forward_kinematics(&model, &mut data, &[0.3, -0.6, 0.5, 0.4, 0.8, -0.2]).unwrap();
+    let goals = [
+        ricon::spatial::trans(0.0, 0.0, -0.1) * t0,
+        ricon::spatial::trans(0.1, 0.0, -0.1) * t0,
+    ];
+    let mut branch = ClosedForm {
+        ik: &solver,
+        config: Config::parse("lun").unwrap(),
+    };
+    let pose = ricon::spatial::pose_from_matrix(&t0);
+    let q0 = branch.solve(&model, &mut data, &pose, &[0.0; 6]).unwrap();
+    let chain = ctp(
+        &model,
+        &mut data,
+        &q0,
+        &goals,
+        &[1.0, 0.5],
+        0.02,
+        &mut branch,
+    )
+    .unwrap();
+    let first = controlled_path(&model, &mut data, &q0, &goals[0], 1.0, 0.02, &mut branch).unwrap();
+    assert_eq!(chain.duration(), 1.5);
+    assert_eq!(chain.at(0.7, 0), first.at(0.7, 0));
+    let end = forward_kinematics(&model, &mut data, &chain.at(1.5, 0)).unwrap();
+    assert!((end - goals[1]).norm() < 1e-9);
+    let err = ctp(&model, &mut data, &q0, &goals, &[1.0], 0.02, &mut branch).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            Error::Shape {
+                arg: "durations",
+                ..
+            }
+        ),
+        "{err}"
+    );
+    let err = ctp(
+        &model,
+        &mut data,
+        &q0,
+        &goals,
+        &[1.0, 1.0],
+        0.0,
+        &mut branch,
+    )
+    .unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("dt: expected a finite time step"),
+        "{err}"
+    );
 }

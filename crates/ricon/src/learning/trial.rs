@@ -131,46 +131,7 @@ impl History {
     }
 }
 
-/// A sampled reference motion of an arm: K rows of n joint positions, velocities and
-/// accelerations, one row per control step.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Reference {
-    pub q: Vec<f64>,
-    pub qd: Vec<f64>,
-    pub qdd: Vec<f64>,
-}
-
-impl Reference {
-    /// Check K ≥ 1 rows of `n` finite values in each of q, q̇ and q̈.
-    pub fn new(q: Vec<f64>, qd: Vec<f64>, qdd: Vec<f64>, n: usize) -> Result<Self> {
-        let steps = q.len() / n.max(1);
-        if steps == 0 || q.len() != steps * n {
-            return Err(Error::Shape {
-                arg: "reference",
-                expected: format!("(K, {n}) with K ≥ 1"),
-                got: format!("{} values", q.len()),
-            });
-        }
-        for (arg, r) in [
-            ("reference q", &q),
-            ("reference qd", &qd),
-            ("reference qdd", &qdd),
-        ] {
-            check_vector(arg, r, steps * n)?;
-        }
-        Ok(Reference { q, qd, qdd })
-    }
-
-    /// Number of samples K.
-    pub fn steps(&self, n: usize) -> usize {
-        self.q.len() / n
-    }
-
-    /// The initial state [q_d(0); q̇_d(0)].
-    pub fn start(&self, n: usize) -> Vec<f64> {
-        [&self.q[..n], &self.qd[..n]].concat()
-    }
-}
+pub use crate::sim::Reference;
 
 /// An arm run under fixed-gain PD feedback, τ = u + Kp·e + Kd·ė, where u is the feed-forward
 /// input a learning law supplies sample by sample; simulated by [`crate::sim::simulate`].

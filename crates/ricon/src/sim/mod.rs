@@ -14,8 +14,10 @@
 //! [`ArmController::step_with_plant`] rather than evaluating the same terms again.
 
 mod dormand_prince;
+mod reference;
 
 use dormand_prince::DormandPrince;
+pub use reference::Reference;
 
 use crate::arm::dynamics::actuator::coulomb_torque;
 use crate::arm::dynamics::energy::energy_on_frames;
@@ -24,7 +26,7 @@ use crate::arm::dynamics::{forward_dynamics_with, Drives};
 use crate::arm::kinematics::{shift_sincos, take_sincos};
 use crate::arm::{ArmData, ArmModel};
 use crate::control::{ArmController, PlantTerms, Setpoint};
-use crate::error::{check_len, check_vector, Error, Result};
+use crate::error::{check_len, check_time_step, check_vector, Error, Result};
 
 /// The integration scheme of the plant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -88,6 +90,8 @@ pub fn simulate(
     qd0: &[f64],
     options: &SimOptions,
 ) -> Result<SimResult> {
+    let dt = options.dt;
+    check_time_step("dt", dt)?;
     let n = model.dof();
     let steps = q_ref.len() / n;
     if steps == 0 || q_ref.len() != steps * n {
@@ -102,14 +106,6 @@ pub fn simulate(
     }
     check_vector("q0", q0, n)?;
     check_vector("qd0", qd0, n)?;
-    let dt = options.dt;
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(Error::InvalidArgument {
-            arg: "dt",
-            expected: "a finite time step > 0 s".into(),
-            got: dt.to_string(),
-        });
-    }
     if let Integrator::DormandPrince { rtol, atol } = options.integrator {
         for (arg, tol) in [("rtol", rtol), ("atol", atol)] {
             if !(tol.is_finite() && tol > 0.0) {

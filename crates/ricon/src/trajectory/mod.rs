@@ -9,25 +9,29 @@
 //! Mobile robots are planned in [`crate::mobile::planning`].
 
 mod cartesian;
+mod ctp;
 mod lspb;
 mod modes;
 mod pick_and_place;
 mod piecewise;
 mod polynomial;
 mod program;
+mod sampling;
 mod schedule;
 mod spline;
 mod taylor;
 
 pub use cartesian::{CartesianPath, Drive, Orientation, Timing};
+pub use ctp::{controlled_path, ctp, BranchIk, ClosedForm};
 pub use lspb::{lspb, lspb_limited, Coordination};
-pub use modes::{continuous_path, controlled_path, point_to_point, BranchIk};
+pub use modes::{continuous_path, point_to_point};
 pub use pick_and_place::{
     five_cubic, four_three_four, free_knot_cubic, three_five_three, EndRates,
 };
 pub use piecewise::{poly_eval, Poly, Trajectory, MAX_ORDER};
 pub use polynomial::{cubic, quintic, Boundary};
-pub use program::{ConfigIk, Mode, Pace, Program, Target, TaughtPoint};
+pub use program::{ConfigIk, Mode, Pace, Program, Target, TaughtPoint, DEFAULT_CONFIG};
+pub use sampling::{sample_count, sample_times, MAX_SAMPLE_VALUES};
 pub use schedule::{schedule, Binding, LimitKind, Limits, Schedule};
 pub use spline::{cubic_spline, SplineEnds};
 pub use taylor::{taylor, TaylorOptions, TaylorPath};

@@ -13,7 +13,8 @@
 use nalgebra::Matrix4;
 
 use super::cartesian::{Drive, Orientation};
-use super::modes::{unwrap_towards, BranchIk};
+use super::ctp::BranchIk;
+use super::modes::unwrap_towards;
 use super::piecewise::check_positive;
 use crate::arm::ik::pose_error;
 use crate::arm::kinematics::forward_kinematics_pose;
