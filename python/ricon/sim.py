@@ -5,7 +5,9 @@ seconds (holding its torque over the step, as a digital controller does) and int
 M(q)q̈ + C(q, q̇)q̇ + g(q) = τ by RK4 (``method="rk4"``), semi-implicit Euler (``"euler"``) or
 adaptive Dormand–Prince 5(4) within each period (``"dopri5"``, to ``rtol`` and ``atol``).
 ``reference`` is a set-point (n,) held for ``t_end`` seconds, or ``(q, qd, qdd)`` sampled every
-``dt`` as (K, n) arrays, or a ``ricon.trajectory.Trajectory``. The result is a ``SimResult`` with t,
+``dt`` as (K, n) arrays, or a ``ricon.trajectory.Trajectory``. A set-point or a trajectory gives
+the samples t = 0, dt, … up to and including ``t_end`` (or the trajectory's end) when it is on the
+grid: one second at 1 ms is 1001 samples. The result is a ``SimResult`` with t,
 q, qd, qdd, tau, error and energy; with ``method="dopri5"`` and ``samples_per_step=s`` > 1 it also
 holds the dense output (``t_dense``, ``q_dense``, ``qd_dense``: s samples per control step from
 the integrator's continuous extension, which never shortens its steps).

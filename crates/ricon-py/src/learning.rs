@@ -103,7 +103,7 @@ impl PyArmPlant {
             actuators,
             samples_per_step: 1,
         };
-        check_dt(dt)?;
+        ricon::error::check_time_step("dt", dt).py_err()?;
         let kp = gains(kp, "kp", n)?;
         let kd = gains(kd, "kd", n)?;
         Ok(PyArmPlant {
@@ -171,17 +171,6 @@ impl PyArmPlant {
         let n = self.inner.dof();
         let [q, qd, qdd] = reference_rows(reference, n, self.inner.options.dt, None)?;
         Reference::new(q, qd, qdd, n).py_err()
-    }
-}
-
-fn check_dt(dt: f64) -> PyResult<()> {
-    if dt.is_finite() && dt > 0.0 {
-        Ok(())
-    } else {
-        Err(raise(
-            "ArgumentError",
-            format!("dt: expected a finite time step > 0 s, got {dt}"),
-        ))
     }
 }
 

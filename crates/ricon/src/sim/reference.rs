@@ -2,15 +2,18 @@
 //! set-point, a sampled trajectory or given rows. The number of rows follows the one sampling
 //! rule of [`crate::trajectory::sample_count`].
 
-use crate::error::{check_time_step, check_vector, invalid, Error, Result};
+use crate::error::{check_finite, check_time_step, check_vector, invalid, Error, Result};
 use crate::trajectory::{sample_count, sample_times, Trajectory};
 
 /// A sampled reference motion of an arm: K rows of n joint positions, velocities and
 /// accelerations, one row per control step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Reference {
+    /// Joint positions, K × n row-major (rad or m).
     pub q: Vec<f64>,
+    /// Joint velocities, K × n.
     pub qd: Vec<f64>,
+    /// Joint accelerations, K × n.
     pub qdd: Vec<f64>,
 }
 
@@ -50,7 +53,7 @@ impl Reference {
         check_time_step("dt", dt)?;
         let n = q.len();
         let k = sample_count(held_span(t_end)?, dt, 3 * n)?;
-        check_vector("reference", q, n)?;
+        check_finite("reference", q)?;
         Self::new(q.repeat(k), vec![0.0; k * n], vec![0.0; k * n], n)
     }
 
@@ -61,8 +64,12 @@ impl Reference {
         if traj.dof() != n {
             return Err(Error::Shape {
                 arg: "reference",
-                expected: format!("a trajectory of {n} joints, one per joint of the robot"),
-                got: format!("a trajectory of {} joints", traj.dof()),
+                expected: format!("({n},) per sample, one value per joint"),
+                got: format!(
+                    "({},) from a trajectory of {} joints",
+                    traj.dof(),
+                    traj.dof()
+                ),
             });
         }
         let span = match t_end {

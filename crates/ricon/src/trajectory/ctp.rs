@@ -139,7 +139,9 @@ pub fn ctp(
 /// Cartesian moves: at the wrist singularity θ₄ is kept at the value of the joints it continues.
 #[derive(Debug, Clone, Copy)]
 pub struct ClosedForm<'a> {
+    /// The arm's closed form, built for the model the moves are solved on.
     pub ik: &'a Puma560Ik,
+    /// The branch every pose is solved in.
     pub config: Config,
 }
 

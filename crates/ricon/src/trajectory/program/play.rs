@@ -15,6 +15,7 @@ use crate::trajectory::piecewise::Trajectory;
 /// The inverse kinematics of Cartesian points: joint values for a world pose in the branch
 /// `config`, continuous with `near`.
 pub trait ConfigIk {
+    /// Joint values (n,) reaching `pose` in the branch `config`, near the joint values `near`.
     fn solve(
         &mut self,
         model: &ArmModel,
