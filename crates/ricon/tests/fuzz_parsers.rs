@@ -57,7 +57,7 @@ fn data(path: &str) -> String {
 
 #[test]
 fn urdf_parser_survives_mutations() {
-    let ur5 = data("data/urdf/ur5_robot.urdf");
+    let ur5 = data("python/ricon/data/urdf/ur5_robot.urdf");
     fuzz(&ur5, |text| {
         let _ = from_urdf(text, "fuzz.urdf", None, None);
     });
@@ -73,7 +73,7 @@ fn link_table_parser_survives_mutations() {
 
 #[test]
 fn program_parser_survives_mutations() {
-    let program = data("examples/programs/pick_and_place.toml");
+    let program = data("python/ricon/data/programs/pick_and_place.toml");
     fuzz(&program, |text| {
         let _ = Program::parse(text, "fuzz.toml");
     });
