@@ -16,10 +16,10 @@ MANYLINUX := manylinux_2_35
 WHEELHOUSE := target/wheelhouse
 RUN_DEPS   := "numpy>=1.26" "matplotlib>=3.8" "tqdm>=4.66"
 
-DEV_DEPS   := "maturin>=1.7,<2" $(RUN_DEPS) "pytest>=8" "ruff>=0.6" "mypy>=1.11" "example-robot-data>=6"
+DEV_DEPS   := "maturin>=1.7,<2" $(RUN_DEPS) "pytest>=8" "ruff>=0.6" "mypy>=1.11" "hypothesis>=6.100" "example-robot-data>=6"
 BENCH_DEPS := "maturin>=1.7,<2" "numpy>=2" "pin>=3" "roboticstoolbox-python>=1.1" "ruckig>=0.12" "matplotlib>=3.8" "tqdm>=4.66"
 
-.PHONY: demo test bench develop wheel install wheelhouse rust-checks python-checks examples clean
+.PHONY: demo test bench develop wheel install wheelhouse rust-checks python-checks examples fuzz clean
 
 $(BIN)/.ready: pyproject.toml Makefile
 	$(PYTHON) -m venv $(VENV)
@@ -69,6 +69,12 @@ examples: install
 
 test: rust-checks python-checks examples docs
 
+# The fuzz harnesses of `make test`, run far longer: a million mutated files per parser and
+# 20,000 generated calls of the Python surface.
+fuzz: install
+	RICON_FUZZ_ITERATIONS=1000000 cargo test --release -p ricon --test fuzz_parsers
+	RICON_FUZZ_EXAMPLES=20000 $(BIN)/python -m pytest -q tests/test_fuzz.py
+
 $(BENCH)/.ready: Makefile
 	$(PYTHON) -m venv $(BENCH)
 	$(BENCH)/bin/python -m pip install --quiet --upgrade pip
@@ -97,7 +103,7 @@ $(BIN)/.docs-ready: $(BIN)/.ready pyproject.toml
 	$(BIN)/python -m pip install --quiet -r $(VENV)/docs-requirements.txt
 	touch $@
 
-docs: develop $(BIN)/.docs-ready
+docs: install $(BIN)/.docs-ready
 	MPLBACKEND=Agg $(BIN)/sphinx-build -W --keep-going -q -b html docs docs/_build/html
 
 .PHONY: docs
