@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use ricon::control::{self as ctl, ArmController, Setpoint};
 
 use crate::arm::PyArmModel;
-use crate::convert::{gain_count, gains, lock, small_vector};
+use crate::convert::{gain_count, lock, per_joint, small_vector};
 use crate::errors::IntoPy;
 
 /// A controller built in Rust, shared behind a lock so Python can step it or hand it to the
@@ -88,7 +88,7 @@ pub fn pd(
     dof: Option<usize>,
 ) -> PyResult<PyController> {
     let n = gain_count(kp, dof)?;
-    let c = ctl::Pd::new(&gains(kp, "kp", n)?, &gains(kd, "kd", n)?).py_err()?;
+    let c = ctl::Pd::new(&per_joint(kp, "kp", n)?, &per_joint(kd, "kd", n)?).py_err()?;
     Ok(PyController::wrap(c, n, "PD"))
 }
 
@@ -103,9 +103,9 @@ pub fn pid(
 ) -> PyResult<PyController> {
     let n = gain_count(kp, dof)?;
     let c = ctl::Pid::new(
-        &gains(kp, "kp", n)?,
-        &gains(ki, "ki", n)?,
-        &gains(kd, "kd", n)?,
+        &per_joint(kp, "kp", n)?,
+        &per_joint(ki, "ki", n)?,
+        &per_joint(kd, "kd", n)?,
     )
     .py_err()?;
     Ok(PyController::wrap(c, n, "PID"))
@@ -122,8 +122,8 @@ fn model_based<C: ArmController + 'static>(
     let n = model.model.dof();
     let c = build(
         model.model.clone(),
-        &gains(kp, "kp", n)?,
-        &gains(kd, "kd", n)?,
+        &per_joint(kp, "kp", n)?,
+        &per_joint(kd, "kd", n)?,
     )
     .py_err()?;
     Ok(PyController::wrap(c, n, name))

@@ -628,7 +628,7 @@ pub fn status_names(
     Ok(table.get_item(codes)?.unbind())
 }
 
-/// Per-joint values: one number for every joint, or (n,). (`control.rs` has a twin, `gains`.)
+/// Per-joint values (gains, say): one number for every joint, or (n,).
 pub fn per_joint(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>> {
     match obj.extract::<f64>() {
         Ok(g) => Ok(vec![g; n]),
@@ -812,14 +812,6 @@ pub fn reference_arrays(r: &Bound<'_, PyAny>, n: usize) -> PyResult<ReferenceArr
         rows[k] = a.as_slice()?.to_vec();
     }
     Ok(ReferenceArrays::Rows(rows))
-}
-
-/// Per-joint gains (n,), or one number for every joint.
-pub fn gains(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>> {
-    if let Ok(g) = obj.extract::<f64>() {
-        return Ok(vec![g; n]);
-    }
-    small_vector(obj, name, n)
 }
 
 /// The joint count of a controller: `dof` when given, else the length of the gains `kp`.
