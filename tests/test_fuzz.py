@@ -30,7 +30,7 @@ ARRAYS = hnp.arrays(
     shape=hnp.array_shapes(min_dims=0, max_dims=3, min_side=0, max_side=7),
     elements=None,
     fill=st.nothing(),
-).map(np.asarray)
+)
 
 # Counts a user may mistype: huge, negative, zero.
 COUNTS = st.sampled_from([0, 1, -1, 2**31, 2**63 - 1, 2**64])

@@ -30,8 +30,9 @@ CHILD = textwrap.dedent(
 )
 
 
-def interrupt_after(call: str, rows: int, delay: float) -> list[str]:
-    """Run `call` in a child, send SIGINT `delay` s after it starts, return its output lines."""
+def interrupt_after(call: str, rows: int, delay: float) -> float:
+    """Run `call` in a child, send SIGINT `delay` s after it starts; how long the call ran on
+    after the signal (s)."""
     child = subprocess.Popen(
         [sys.executable, "-c", CHILD.format(call=call, rows=rows)],
         stdout=subprocess.PIPE,
@@ -52,18 +53,15 @@ def interrupt_after(call: str, rows: int, delay: float) -> list[str]:
     ran = float(lines[0].split()[1]) - delay
     assert ran < time.perf_counter() - sent + 0.05
     assert lines[1].startswith("after")
-    return lines
+    return ran
 
 
 def test_ctrl_c_stops_a_long_batch():
     # 2,000,000 manipulability SVDs take seconds on this machine; the signal comes after 0.3 s.
-    lines = interrupt_after("p.manipulability(q)", 2_000_000, 0.3)
-    ran_after_signal = float(lines[0].split()[1]) - 0.3
     # The issue asks for 0.1 s; the bound is loose for a loaded CI machine.
-    assert ran_after_signal < 0.5, lines
+    assert interrupt_after("p.manipulability(q)", 2_000_000, 0.3) < 0.5
 
 
 def test_ctrl_c_stops_a_stacked_batch():
     # Several arguments side by side (q, q̇, τ): 3,000,000 forward dynamics, about a second.
-    lines = interrupt_after("p.forward_dynamics(q, q, q)", 3_000_000, 0.2)
-    assert float(lines[0].split()[1]) - 0.2 < 0.5, lines
+    assert interrupt_after("p.forward_dynamics(q, q, q)", 3_000_000, 0.2) < 0.5
